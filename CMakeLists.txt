@@ -1,0 +1,79 @@
+cmake_minimum_required(VERSION 3.16)
+project(droplet_sph C CXX)
+
+# The numeric core never depends on ROS. With DROPLET_SPH_WITH_ROS=OFF (or when
+# catkin is not installed) only the core, the CLI runner and the core tests are built.
+option(DROPLET_SPH_WITH_ROS "Build the ROS layer (needs catkin/roscpp)" ON)
+option(DROPLET_SPH_BUILD_TESTS "Build the GoogleTest suites" ON)
+option(DROPLET_SPH_BUILD_BENCH "Build the benchmarks in bench/" ON)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(HDF5 REQUIRED COMPONENTS C)
+find_package(yaml-cpp REQUIRED)
+find_package(OpenMP REQUIRED)
+
+if(DROPLET_SPH_WITH_ROS)
+  find_package(catkin QUIET COMPONENTS roscpp std_msgs sensor_msgs message_generation)
+  if(NOT catkin_FOUND)
+    message(WARNING "catkin/roscpp not found: building the ROS-free core only")
+    set(DROPLET_SPH_WITH_ROS OFF)
+  endif()
+endif()
+
+if(DROPLET_SPH_WITH_ROS)
+  add_message_files(DIRECTORY msg FILES ContactAngle.msg SpreadFactor.msg SolverStatus.msg)
+  generate_messages(DEPENDENCIES std_msgs)
+  catkin_package(
+    INCLUDE_DIRS include
+    LIBRARIES droplet_sph_core
+    CATKIN_DEPENDS roscpp std_msgs sensor_msgs message_runtime)
+endif()
+
+# ---------------------------------------------------------------- core (no ROS)
+file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
+add_library(droplet_sph_core ${CORE_SOURCES})
+target_include_directories(droplet_sph_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> ${HDF5_INCLUDE_DIRS})
+target_link_libraries(droplet_sph_core PUBLIC Eigen3::Eigen yaml-cpp ${HDF5_C_LIBRARIES} OpenMP::OpenMP_CXX)
+
+add_executable(droplet_sph_run src/droplet_sph_run.cpp)
+target_link_libraries(droplet_sph_run droplet_sph_core)
+
+# ---------------------------------------------------------------- tests
+if(DROPLET_SPH_BUILD_TESTS)
+  enable_testing()
+  find_package(GTest REQUIRED)
+  file(GLOB CORE_TESTS CONFIGURE_DEPENDS test/core/*.cpp)
+  add_executable(core_tests ${CORE_TESTS})
+  target_link_libraries(core_tests droplet_sph_core GTest::gtest GTest::gtest_main)
+  target_compile_definitions(core_tests PRIVATE
+    DROPLET_SPH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  include(GoogleTest)
+  gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+  # The CLI end to end: default scene (short), and a bad scene must fail cleanly.
+  add_test(NAME cli_default_scene_short
+    COMMAND droplet_sph_run ${CMAKE_CURRENT_SOURCE_DIR}/config/scenes/default.yaml
+            --out ${CMAKE_CURRENT_BINARY_DIR}/cli_test_out --end-time 0.02)
+  add_test(NAME cli_rejects_bad_key
+    COMMAND droplet_sph_run ${CMAKE_CURRENT_SOURCE_DIR}/config/scenes/default.yaml
+            --out ${CMAKE_CURRENT_BINARY_DIR}/cli_test_bad --set resolution.dx=-1)
+  set_tests_properties(cli_rejects_bad_key PROPERTIES WILL_FAIL TRUE)
+endif()
+
+# ---------------------------------------------------------------- benchmarks
+if(DROPLET_SPH_BUILD_BENCH)
+  find_package(benchmark QUIET)
+  if(benchmark_FOUND)
+    add_executable(bench_throughput bench/bench_throughput.cpp)
+    target_link_libraries(bench_throughput droplet_sph_core benchmark::benchmark)
+  endif()
+endif()

@@ -1,0 +1,48 @@
+// Structure-of-arrays particle storage. Layout of every array:
+//   [0, nFluid)                    fluid particles (liquid, gas), the only ones that move
+//   [nFluid, nFluid + nWall)       fixed dummy wall particles (phase solid)
+//   [nFluid + nWall, size())       ghosts: images of fluid particles across symmetry
+//                                  planes (mirror) and periodic sides (shift), rebuilt
+//                                  every step and copying every per-particle field.
+#pragma once
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+#include "droplet_sph/core/Types.hpp"
+
+namespace droplet_sph {
+
+// Maps a source particle to its ghost: r' = (sx x + ox, sy y + oy), v' = (sx vx, sy vy).
+struct GhostMap {
+  int32_t source = 0;
+  double sx = 1, sy = 1, ox = 0, oy = 0;
+  Vec2 position(const Vec2& r) const { return {sx * r.x() + ox, sy * r.y() + oy}; }
+  Vec2 velocity(const Vec2& v) const { return {sx * v.x(), sy * v.y()}; }
+};
+
+struct ParticleSet {
+  size_t nFluid = 0, nWall = 0, nGhost = 0;
+
+  std::vector<Vec2> r;           // position
+  std::vector<Vec2> v;           // velocity; for walls the velocity seen by the viscous term
+  std::vector<Vec2> a;           // acceleration (fluid)
+  std::vector<double> m;         // mass
+  std::vector<double> sigma;     // number density sum_j W_ij
+  std::vector<double> rho;       // density m sigma
+  std::vector<double> p;         // pressure
+  std::vector<int32_t> phase;    // kLiquid, kGas, kSolid
+  std::vector<int32_t> id;       // stable id of a fluid/wall particle (ghosts: source id)
+  std::vector<uint8_t> noSlip;   // walls: 1 no-slip, 0 free-slip
+  std::vector<GhostMap> ghosts;  // [nGhost]
+
+  size_t size() const { return r.size(); }
+  size_t wallBegin() const { return nFluid; }
+  size_t ghostBegin() const { return nFluid + nWall; }
+  bool isWall(size_t i) const { return i >= nFluid && i < nFluid + nWall; }
+
+  // Resize every array to n entries (new entries default-initialised).
+  void resize(size_t n);
+};
+
+}  // namespace droplet_sph

@@ -1,0 +1,45 @@
+// Records a run to a folder: run.h5 (+ run.xdmf) at the scene's output intervals and
+// summary.json at the end. Used by the CLI runner; knows nothing about terminals.
+#pragma once
+#include <chrono>
+#include <memory>
+#include <string>
+
+#include "droplet_sph/core/Diagnostics.hpp"
+#include "droplet_sph/core/H5Output.hpp"
+#include "droplet_sph/core/Solver.hpp"
+
+namespace droplet_sph {
+
+class Recorder {
+public:
+  // Creates `outDir` if needed and opens outDir/run.h5. Throws H5Error / std::runtime_error.
+  Recorder(const std::string& outDir, const Scene& scene);
+
+  // Writes a timeseries row and/or a frame when the solver's time has reached the next
+  // output time. Call after every step (and once before the first).
+  void observe(const Solver& solver);
+  // Writes a timeseries row and a frame now (the end of a run, or its last state on failure).
+  void recordNow(const Solver& solver);
+  // Writes summary.json. `status` is "finished" or "failed"; `error` is empty or one line.
+  void writeSummary(const Solver& solver, const std::string& status, const std::string& error);
+
+  const Diagnostics& initial() const { return initial_; }
+  const std::string& outDir() const { return outDir_; }
+
+private:
+  void writeRow(const Diagnostics& d);
+  void writeFrame(const Solver& solver);
+
+  std::string outDir_;
+  std::unique_ptr<H5Output> h5_;
+  double nextRow_ = 0.0, nextFrame_ = 0.0;
+  double lastRowTime_ = -1.0, lastFrameTime_ = -1.0;
+  double rowInterval_, frameInterval_;
+  bool writeFrames_;
+  bool haveInitial_ = false;
+  Diagnostics initial_;
+  std::chrono::steady_clock::time_point start_;
+};
+
+}  // namespace droplet_sph

@@ -1,0 +1,89 @@
+// A scene: everything a run needs, loaded from YAML and validated on load.
+#pragma once
+#include <array>
+#include <optional>
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "droplet_sph/core/Kernels.hpp"
+#include "droplet_sph/core/Types.hpp"
+
+namespace droplet_sph {
+
+// Bad scene input. what() is one line naming the key, the value and what is allowed.
+struct SceneError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// One fluid phase (paper eq. 7 closes the equations per phase).
+struct PhaseProps {
+  bool present = false;
+  double rho0 = 1.0;        // reference density
+  double mu = 0.0;          // dynamic viscosity
+  double gamma = 7.0;       // Tait exponent: 7 liquid, 1.4 gas
+  double P0 = 0.0;          // reference pressure, = rho0 c0^2 / gamma
+  double c0 = 0.0;          // artificial sound speed
+  double background = 0.0;  // background pressure b >= 0
+};
+
+// A region of the initial lattice given to one phase. Later bodies overwrite earlier
+// ones; the fill phase takes what no body claims. A circle centred on a symmetry plane
+// is a half drop, centred on two of them a quarter drop.
+struct Body {
+  enum class Shape { Circle, Box } shape = Shape::Circle;
+  int phase = kLiquid;
+  Vec2 center = Vec2::Zero();
+  double radius = 0.0;
+  Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();  // box corners
+  Vec2 velocity = Vec2::Zero();
+
+  bool contains(const Vec2& p) const {
+    if (shape == Shape::Circle) return (p - center).squaredNorm() < radius * radius;
+    return p.x() >= lo.x() && p.x() < hi.x() && p.y() >= lo.y() && p.y() < hi.y();
+  }
+};
+
+struct Scene {
+  std::string name;
+  std::string text;  // the YAML after --set overrides (stored with the output)
+
+  double xmin = 0, xmax = 1, ymin = 0, ymax = 1;
+  double dx = 0.025;
+  KernelType kernel = KernelType::QuinticSpline;
+  double hOverDx = 1.0;
+  int sortInterval = 25;  // steps between cell re-sorts of the particles
+
+  std::array<BoundaryType, 4> boundary{BoundaryType::NoSlip, BoundaryType::NoSlip,
+                                       BoundaryType::NoSlip, BoundaryType::NoSlip};
+  std::array<PhaseProps, 2> phases;  // [kLiquid], [kGas]
+  int fillPhase = -1;                // -1: no fill
+  std::vector<Body> bodies;
+  Vec2 gravity = Vec2::Zero();
+
+  std::optional<double> fixedDt;  // empty: adaptive
+  double endTime = 1.0;
+  double outputInterval = 0.01;  // timeseries rows
+  double frameInterval = 0.1;    // particle frames in run.h5
+  bool writeFrames = true;
+
+  double h() const { return hOverDx * dx; }
+  double width() const { return xmax - xmin; }
+  double height() const { return ymax - ymin; }
+  bool isWall(int side) const {
+    return boundary[side] == BoundaryType::NoSlip || boundary[side] == BoundaryType::FreeSlip;
+  }
+};
+
+// key=value overrides, key a dotted path ("phases.liquid.mu", "bodies.0.radius"),
+// value parsed as YAML.
+using Overrides = std::vector<std::pair<std::string, std::string>>;
+
+// Parse "key=value"; throws SceneError on a malformed item.
+std::pair<std::string, std::string> parseOverride(const std::string& item);
+
+Scene loadSceneText(const std::string& yamlText, const Overrides& overrides = {});
+Scene loadSceneFile(const std::string& path, const Overrides& overrides = {});
+
+}  // namespace droplet_sph

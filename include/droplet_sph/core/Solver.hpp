@@ -1,0 +1,80 @@
+// The Hu & Adams (2006) multiphase weakly compressible SPH solver in 2D.
+// One step (kick-drift-kick velocity Verlet) reads as method.md section 1:
+//   kick, drift, boundaries, neighbours, number density, EOS, walls, forces, kick.
+#pragma once
+#include <stdexcept>
+#include <string>
+
+#include "droplet_sph/core/CellGrid.hpp"
+#include "droplet_sph/core/Kernels.hpp"
+#include "droplet_sph/core/ParticleSet.hpp"
+#include "droplet_sph/core/Scene.hpp"
+
+namespace droplet_sph {
+
+// A blown-up run: NaN/Inf in a field or a particle that left the domain.
+struct BlowUpError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// Which limit set the current time step (method.md 1, adaptive step).
+enum class DtLimit { Fixed, Acoustic, Viscous, BodyForce };
+const char* dtLimitName(DtLimit l);
+
+class Solver {
+public:
+  explicit Solver(const Scene& scene);
+
+  // Advances one time step. Throws BlowUpError if the state became invalid.
+  void step();
+
+  const Scene& scene() const { return scene_; }
+  const ParticleSet& particles() const { return ps_; }
+  const Kernel& kernel() const { return kernel_; }
+  const PairList& pairs() const { return pairs_; }
+  double time() const { return time_; }
+  long stepCount() const { return steps_; }
+  double dt() const { return dt_; }
+  DtLimit dtLimit() const { return dtLimit_; }
+  // Number density of the full initial lattice, sum_j W(r_ij) (walls use it).
+  double latticeNumberDensity() const { return sigma0_; }
+  // Fluid particles that lie beyond a wall surface (should stay 0).
+  size_t wallPenetrations() const;
+
+private:
+  // -- set-up
+  void fillLattice();
+  // -- one step, in order
+  void kick(double halfDt);
+  void drift(double dt);
+  void applyDomainMaps();      // periodic wrap, reflection at symmetry planes
+  void checkState() const;     // NaN / Inf / outside the domain -> BlowUpError
+  void sortFluidByCell();      // periodic re-sort for memory locality
+  void buildGhosts();          // mirror and periodic images of fluid particles
+  void findNeighbours();       // cell grid + pair list
+  void computeNumberDensity(); // sigma_i = sum_j W_ij, rho = m sigma (discrete eq. 5)
+  void computePressure();      // Tait EOS, paper eq. 7 (with the "-1", see method.md)
+  void copyToGhosts();         // sigma, rho, p of each ghost from its source
+  void extrapolateWalls();     // Adami et al. 2012 wall pressure and velocity
+  void computeAccelerations(); // momentum, paper eq. 6: pressure + viscous + body force
+  double chooseTimeStep();     // fixed, capped by the adaptive limits
+
+  void evaluateForces();       // neighbours .. accelerations (used by step and set-up)
+
+  Scene scene_;
+  Kernel kernel_;
+  ParticleSet ps_;
+  CellGrid grid_;
+  PairListBuilder pairBuilder_;
+  PairList pairs_;
+  double sigma0_ = 0.0;
+  double eta_[kNumPhases] = {0, 0, 0};
+  double time_ = 0.0;
+  long steps_ = 0;
+  double dt_ = 0.0;
+  DtLimit dtLimit_ = DtLimit::Fixed;
+  int wallLayers_ = 0;
+  Vec2 gridLo_, gridHi_;
+};
+
+}  // namespace droplet_sph

@@ -1,0 +1,7 @@
+# Measured and applied contact angles of the drop (degrees, measured inside the liquid).
+std_msgs/Header header
+float64 sim_time            # simulation time [s]
+float64 fit_deg             # circle fit to the interface away from the wall band
+float64 left_local_deg      # local line fit at the left contact line (NaN if none)
+float64 right_local_deg     # local line fit at the right contact line (NaN if none)
+float64 theta_d_deg         # theta_D the wetting model applied this step

@@ -1,0 +1,52 @@
+#include "droplet_sph/core/CellGrid.hpp"
+
+#include <cmath>
+
+#include "droplet_sph/core/ParticleSet.hpp"
+
+namespace droplet_sph {
+
+void ParticleSet::resize(size_t n) {
+  r.resize(n, Vec2::Zero());
+  v.resize(n, Vec2::Zero());
+  a.resize(n, Vec2::Zero());
+  m.resize(n, 0.0);
+  sigma.resize(n, 0.0);
+  rho.resize(n, 0.0);
+  p.resize(n, 0.0);
+  phase.resize(n, kLiquid);
+  id.resize(n, -1);
+  noSlip.resize(n, 0);
+}
+
+void CellGrid::build(const std::vector<Vec2>& r, const Vec2& lo, const Vec2& hi, double cellSize) {
+  lo_ = lo;
+  inv_ = 1.0 / cellSize;
+  nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) * inv_)));
+  ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) * inv_)));
+  const size_t nCells = static_cast<size_t>(nx_) * ny_;
+  start_.assign(nCells + 1, 0);
+  cellOfParticle_.resize(r.size());
+  for (size_t i = 0; i < r.size(); ++i) {
+    const int c = cellOf(r[i]);
+    cellOfParticle_[i] = c;
+    ++start_[c + 1];
+  }
+  for (size_t c = 0; c < nCells; ++c) start_[c + 1] += start_[c];
+  sorted_.resize(r.size());
+  std::vector<uint32_t> fill(start_.begin(), start_.end() - 1);
+  for (size_t i = 0; i < r.size(); ++i) sorted_[fill[cellOfParticle_[i]]++] = static_cast<uint32_t>(i);
+}
+
+int CellGrid::cellOf(const Vec2& p) const { return cellY(p.y()) * nx_ + cellX(p.x()); }
+
+std::vector<std::vector<int32_t>> bruteForceNeighbours(const std::vector<Vec2>& r, size_t nRows,
+                                                       double radius) {
+  std::vector<std::vector<int32_t>> out(nRows);
+  for (size_t i = 0; i < nRows; ++i)
+    for (size_t j = 0; j < r.size(); ++j)
+      if (j != i && (r[i] - r[j]).squaredNorm() < radius * radius) out[i].push_back(static_cast<int32_t>(j));
+  return out;
+}
+
+}  // namespace droplet_sph

@@ -1,0 +1,154 @@
+#include "droplet_sph/core/Recorder.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+namespace droplet_sph {
+namespace {
+
+std::string jsonString(const std::string& s) {
+  std::ostringstream o;
+  o << '"';
+  for (char c : s) {
+    switch (c) {
+      case '"': o << "\\\""; break;
+      case '\\': o << "\\\\"; break;
+      case '\n': o << "\\n"; break;
+      case '\t': o << "\\t"; break;
+      default:
+        if (static_cast<unsigned char>(c) < 0x20) o << "\\u" << std::hex << std::setw(4) << std::setfill('0') << int(c) << std::dec;
+        else o << c;
+    }
+  }
+  o << '"';
+  return o.str();
+}
+
+std::string jsonNumber(double v) {
+  if (!std::isfinite(v)) return "null";
+  std::ostringstream o;
+  o << std::setprecision(10) << v;
+  return o.str();
+}
+
+}  // namespace
+
+Recorder::Recorder(const std::string& outDir, const Scene& scene)
+    : outDir_(outDir),
+      rowInterval_(scene.outputInterval),
+      frameInterval_(scene.frameInterval),
+      writeFrames_(scene.writeFrames),
+      start_(std::chrono::steady_clock::now()) {
+  std::error_code ec;
+  std::filesystem::create_directories(outDir, ec);
+  if (ec) throw std::runtime_error("cannot create output folder '" + outDir + "': " + ec.message());
+  h5_ = std::make_unique<H5Output>(outDir + "/run.h5", scene.text);
+}
+
+void Recorder::observe(const Solver& solver) {
+  const double t = solver.time();
+  // A small slack so that an output time hit by round-off is not missed.
+  const double slack = 1e-9 * std::max(1.0, t);
+  if (t + slack >= nextRow_) {
+    writeRow(measure(solver));
+    nextRow_ = (std::floor((t + slack) / rowInterval_) + 1) * rowInterval_;
+  }
+  if (writeFrames_ && t + slack >= nextFrame_) {
+    writeFrame(solver);
+    nextFrame_ = (std::floor((t + slack) / frameInterval_) + 1) * frameInterval_;
+  }
+}
+
+void Recorder::recordNow(const Solver& solver) {
+  if (solver.time() != lastRowTime_) writeRow(measure(solver));
+  if (writeFrames_ && solver.time() != lastFrameTime_) writeFrame(solver);
+}
+
+void Recorder::writeRow(const Diagnostics& d) {
+  if (!haveInitial_) {
+    initial_ = d;
+    haveInitial_ = true;
+  }
+  lastRowTime_ = d.time;
+  h5_->appendTimeseries({{"time", d.time},
+                         {"step", double(d.step)},
+                         {"dt", d.dt},
+                         {"kinetic_energy", d.kineticEnergyLiquid},
+                         {"kinetic_energy_gas", d.kineticEnergyGas},
+                         {"mass_liquid", d.massLiquid},
+                         {"mass_gas", d.massGas},
+                         {"momentum_x", d.momentum.x()},
+                         {"momentum_y", d.momentum.y()},
+                         {"max_density_dev", d.maxDensityDev},
+                         {"max_speed", d.maxSpeed},
+                         {"wall_penetrations", double(d.wallPenetrations)}});
+}
+
+void Recorder::writeFrame(const Solver& solver) {
+  const ParticleSet& ps = solver.particles();
+  const size_t n = ps.nFluid + ps.nWall;  // ghosts are images, not data
+  Frame f;
+  f.time = solver.time();
+  f.x.resize(n), f.y.resize(n), f.vx.resize(n), f.vy.resize(n), f.p.resize(n), f.rho.resize(n);
+  f.phase.resize(n), f.id.resize(n);
+  for (size_t i = 0; i < n; ++i) {
+    const bool wall = ps.isWall(i);
+    f.x[i] = ps.r[i].x();
+    f.y[i] = ps.r[i].y();
+    f.vx[i] = wall ? 0.0 : ps.v[i].x();  // walls are fixed; their v is only a viscous image
+    f.vy[i] = wall ? 0.0 : ps.v[i].y();
+    f.p[i] = ps.p[i];
+    f.rho[i] = ps.rho[i];
+    f.phase[i] = ps.phase[i];
+    f.id[i] = ps.id[i];
+  }
+  h5_->writeFrame(f);
+  lastFrameTime_ = f.time;
+}
+
+void Recorder::writeSummary(const Solver& solver, const std::string& status, const std::string& error) {
+  const Diagnostics d = measure(solver);
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+  const double mass0 = initial_.massLiquid + initial_.massGas;
+  const double massDrift = mass0 > 0 ? (d.massLiquid + d.massGas - mass0) / mass0 : 0.0;
+  const ParticleSet& ps = solver.particles();
+  std::ostringstream j;
+  j << "{\n";
+  j << "  \"scene\": " << jsonString(solver.scene().name) << ",\n";
+  j << "  \"status\": " << jsonString(status) << ",\n";
+  j << "  \"error\": " << (error.empty() ? "null" : jsonString(error)) << ",\n";
+  j << "  \"particles\": " << ps.nFluid << ",\n";
+  j << "  \"wall_particles\": " << ps.nWall << ",\n";
+  j << "  \"steps\": " << solver.stepCount() << ",\n";
+  j << "  \"sim_time\": " << jsonNumber(solver.time()) << ",\n";
+  j << "  \"wall_time_s\": " << jsonNumber(wall) << ",\n";
+  j << "  \"particle_steps_per_s\": "
+    << jsonNumber(wall > 0 ? double(ps.nFluid) * solver.stepCount() / wall : 0.0) << ",\n";
+  j << "  \"last_dt\": " << jsonNumber(solver.dt()) << ",\n";
+  j << "  \"dt_limit\": " << jsonString(dtLimitName(solver.dtLimit())) << ",\n";
+  j << "  \"final\": {\n";
+  // The contact-angle and spread diagnostics belong to the wetting models (method.md 4);
+  // until a scene has a contact line they are null.
+  j << "    \"contact_angle_fit_deg\": null,\n";
+  j << "    \"contact_angle_local_deg\": null,\n";
+  j << "    \"spread_factor\": null,\n";
+  j << "    \"kinetic_energy\": " << jsonNumber(d.kineticEnergyLiquid) << ",\n";
+  j << "    \"kinetic_energy_gas\": " << jsonNumber(d.kineticEnergyGas) << ",\n";
+  j << "    \"mass_drift_rel\": " << jsonNumber(massDrift) << ",\n";
+  j << "    \"max_density_dev\": " << jsonNumber(d.maxDensityDev) << ",\n";
+  j << "    \"max_speed\": " << jsonNumber(d.maxSpeed) << ",\n";
+  j << "    \"wall_penetrations\": " << d.wallPenetrations << "\n";
+  j << "  }\n}\n";
+  const std::string path = outDir_ + "/summary.json", tmp = path + ".tmp";
+  {
+    std::ofstream out(tmp);
+    out << j.str();
+    if (!out) throw std::runtime_error("cannot write " + tmp);
+  }
+  std::filesystem::rename(tmp, path);
+}
+
+}  // namespace droplet_sph

@@ -1,0 +1,395 @@
+#include "droplet_sph/core/Scene.hpp"
+
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <set>
+#include <sstream>
+
+namespace droplet_sph {
+namespace {
+
+std::string show(const YAML::Node& n) {
+  if (!n.IsDefined() || n.IsNull()) return "(none)";
+  if (n.IsScalar()) return "'" + n.Scalar() + "'";
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+std::string num(double v) {
+  std::ostringstream s;
+  s << v;
+  return s.str();
+}
+
+[[noreturn]] void fail(const std::string& key, const YAML::Node& value, const std::string& allowed) {
+  throw SceneError("scene: " + key + " = " + show(value) + ": " + allowed);
+}
+
+// Walks a YAML map, reading typed values and rejecting keys nobody asked for.
+class MapReader {
+public:
+  MapReader(const YAML::Node& node, std::string path) : node_(node), path_(std::move(path)) {
+    if (!node_.IsMap()) fail(path_.empty() ? "(root)" : path_, node_, "must be a mapping");
+  }
+
+  std::string key(const std::string& k) const { return path_.empty() ? k : path_ + "." + k; }
+  bool has(const std::string& k) { return seen(k).IsDefined() && !node_[k].IsNull(); }
+  YAML::Node child(const std::string& k) { return seen(k); }
+
+  // A number in [lo, hi] (open ends where `openLo`/`openHi`). Also accepts "a/b".
+  double number(const std::string& k, std::optional<double> def, double lo, double hi,
+                bool openLo = false, bool openHi = false) {
+    const YAML::Node n = seen(k);
+    if (!n.IsDefined() || n.IsNull()) {
+      if (def) return *def;
+      fail(key(k), n, "required key is missing");
+    }
+    const double v = toNumber(n, key(k));
+    const bool bad = !std::isfinite(v) || (openLo ? v <= lo : v < lo) || (openHi ? v >= hi : v > hi);
+    if (bad) fail(key(k), n, "allowed range " + range(lo, hi, openLo, openHi));
+    return v;
+  }
+
+  std::string text(const std::string& k, std::optional<std::string> def,
+                   const std::vector<std::string>& allowed) {
+    const YAML::Node n = seen(k);
+    if (!n.IsDefined() || n.IsNull()) {
+      if (def) return *def;
+      fail(key(k), n, "required key is missing (one of " + list(allowed) + ")");
+    }
+    if (!n.IsScalar()) fail(key(k), n, "must be one of " + list(allowed));
+    for (const auto& a : allowed)
+      if (n.Scalar() == a) return a;
+    fail(key(k), n, "must be one of " + list(allowed));
+  }
+
+  bool flag(const std::string& k, bool def) {
+    const YAML::Node n = seen(k);
+    if (!n.IsDefined() || n.IsNull()) return def;
+    try {
+      return n.as<bool>();
+    } catch (const YAML::Exception&) {
+      fail(key(k), n, "must be true or false");
+    }
+  }
+
+  Vec2 vec2(const std::string& k, std::optional<Vec2> def) {
+    const YAML::Node n = seen(k);
+    if (!n.IsDefined() || n.IsNull()) {
+      if (def) return *def;
+      fail(key(k), n, "required key is missing ([x, y])");
+    }
+    if (!n.IsSequence() || n.size() != 2) fail(key(k), n, "must be a list of two numbers [x, y]");
+    Vec2 v(toNumber(n[0], key(k)), toNumber(n[1], key(k)));
+    if (!v.allFinite()) fail(key(k), n, "must be finite");
+    return v;
+  }
+
+  // Call last: every key of the map must have been read.
+  void rejectUnknown() const {
+    for (const auto& kv : node_) {
+      const std::string k = kv.first.as<std::string>();
+      if (!read_.count(k)) {
+        std::string allowed;
+        for (const auto& r : read_) allowed += (allowed.empty() ? "" : ", ") + r;
+        throw SceneError("scene: unknown key '" + key(k) + "' (allowed here: " + allowed + ")");
+      }
+    }
+  }
+
+  static double toNumber(const YAML::Node& n, const std::string& key) {
+    if (!n.IsScalar()) fail(key, n, "must be a number");
+    const std::string s = n.Scalar();
+    const auto slash = s.find('/');
+    try {
+      size_t used = 0;
+      if (slash != std::string::npos) {  // "L/N", e.g. dx: 0.5/65
+        const std::string a = s.substr(0, slash), b = s.substr(slash + 1);
+        size_t ua = 0, ub = 0;
+        const double num = std::stod(a, &ua), den = std::stod(b, &ub);
+        if (ua != a.size() || ub != b.size() || den == 0.0) fail(key, n, "must be a number or L/N");
+        return num / den;
+      }
+      const double v = std::stod(s, &used);
+      if (used != s.size()) fail(key, n, "must be a number");
+      return v;
+    } catch (const std::logic_error&) {
+      fail(key, n, "must be a number");
+    }
+  }
+
+private:
+  YAML::Node seen(const std::string& k) {
+    read_.insert(k);
+    return node_[k];
+  }
+  static std::string list(const std::vector<std::string>& v) {
+    std::string s;
+    for (const auto& a : v) s += (s.empty() ? "" : ", ") + a;
+    return s;
+  }
+  static std::string range(double lo, double hi, bool openLo, bool openHi) {
+    auto end = [](double v) {
+      return std::isinf(v) ? std::string(v < 0 ? "-inf" : "inf") : num(v);
+    };
+    return std::string(openLo ? "(" : "[") + end(lo) + ", " + end(hi) + (openHi ? ")" : "]");
+  }
+
+  const YAML::Node node_;
+  std::string path_;
+  std::set<std::string> read_;
+};
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+int phaseFromName(const std::string& s) { return s == "liquid" ? kLiquid : s == "gas" ? kGas : -1; }
+
+BoundaryType boundaryFromName(const std::string& s) {
+  if (s == "no_slip") return BoundaryType::NoSlip;
+  if (s == "free_slip") return BoundaryType::FreeSlip;
+  if (s == "symmetry") return BoundaryType::Symmetry;
+  return BoundaryType::Periodic;
+}
+
+void applyOverride(YAML::Node& root, const std::string& path, const std::string& value) {
+  YAML::Node parsed;
+  try {
+    parsed = YAML::Load(value);
+  } catch (const YAML::Exception& e) {
+    throw SceneError("--set " + path + "=" + value + ": value is not valid YAML");
+  }
+  std::vector<std::string> parts;
+  std::stringstream ss(path);
+  for (std::string p; std::getline(ss, p, '.');) parts.push_back(p);
+  if (parts.empty() || path.empty()) throw SceneError("--set: empty key");
+  // Walk with reset() so we never assign through a node reference by accident.
+  YAML::Node cur;
+  cur.reset(root);
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next;
+    if (cur.IsSequence()) {
+      char* end = nullptr;
+      const long idx = std::strtol(parts[i].c_str(), &end, 10);
+      if (*end != '\0' || idx < 0 || idx >= static_cast<long>(cur.size()))
+        throw SceneError("--set " + path + ": '" + parts[i] + "' is not an index of a list of " +
+                         std::to_string(cur.size()));
+      next.reset(cur[idx]);
+    } else {
+      if (!cur[parts[i]].IsDefined()) cur[parts[i]] = YAML::Node(YAML::NodeType::Map);
+      next.reset(cur[parts[i]]);
+    }
+    cur.reset(next);
+  }
+  const std::string& last = parts.back();
+  if (cur.IsSequence()) {
+    char* end = nullptr;
+    const long idx = std::strtol(last.c_str(), &end, 10);
+    if (*end != '\0' || idx < 0 || idx >= static_cast<long>(cur.size()))
+      throw SceneError("--set " + path + ": '" + last + "' is not an index of a list of " +
+                       std::to_string(cur.size()));
+    cur[idx] = parsed;
+  } else if (cur.IsMap() || cur.IsNull()) {
+    cur[last] = parsed;
+  } else {
+    throw SceneError("--set " + path + ": the parent of '" + last + "' is not a mapping");
+  }
+}
+
+PhaseProps readPhase(MapReader& r, int phase) {
+  PhaseProps p;
+  p.present = true;
+  p.rho0 = r.number("rho0", std::nullopt, 0, kInf, true);
+  p.mu = r.number("mu", std::nullopt, 0, kInf);
+  p.gamma = r.number("gamma", phase == kLiquid ? 7.0 : 1.4, 1, 10);
+  p.background = r.number("background", 0.0, 0, kInf);
+  const bool hasC = r.has("c0"), hasP = r.has("P0");
+  if (hasC == hasP)
+    fail(r.key(hasC ? "P0" : "c0"), r.child(hasC ? "P0" : "c0"), "give exactly one of c0 or P0");
+  if (hasC) {
+    p.c0 = r.number("c0", std::nullopt, 0, kInf, true);
+    p.P0 = p.rho0 * p.c0 * p.c0 / p.gamma;
+  } else {
+    p.P0 = r.number("P0", std::nullopt, 0, kInf, true);
+    p.c0 = std::sqrt(p.gamma * p.P0 / p.rho0);
+  }
+  r.rejectUnknown();
+  return p;
+}
+
+Scene buildScene(const YAML::Node& root) {
+  Scene s;
+  MapReader top(root, "");
+  s.name = top.has("name") ? top.child("name").Scalar() : "unnamed";
+
+  {
+    MapReader d(top.child("domain"), "domain");
+    s.xmin = d.number("xmin", 0.0, -kInf, kInf);
+    s.xmax = d.number("xmax", std::nullopt, s.xmin, kInf, true);
+    s.ymin = d.number("ymin", 0.0, -kInf, kInf);
+    s.ymax = d.number("ymax", std::nullopt, s.ymin, kInf, true);
+    d.rejectUnknown();
+  }
+  {
+    MapReader r(top.child("resolution"), "resolution");
+    const double minSide = std::min(s.width(), s.height());
+    s.dx = r.number("dx", std::nullopt, 0, minSide / 4, true);
+    s.kernel = kernelTypeFromName(
+        r.text("kernel", std::string("quintic"), {"quintic", "wendland_c2", "wendland_c4"}));
+    s.hOverDx = r.number("h_over_dx", 1.0, 0.5, 3.0);
+    s.sortInterval = static_cast<int>(r.number("sort_interval", 25.0, 1, 1e6));
+    r.rejectUnknown();
+    // The particles sit on one lattice, walls included: each side must hold whole cells.
+    for (const auto& [name, length] : {std::pair<const char*, double>{"width", s.width()}, {"height", s.height()}})
+      if (std::abs(length / s.dx - std::round(length / s.dx)) > 1e-6)
+        fail(r.key("dx"), r.child("dx"),
+             std::string("the domain ") + name + " " + num(length) + " must be a whole multiple of dx");
+  }
+  {
+    MapReader b(top.child("boundaries"), "boundaries");
+    const std::vector<std::string> kinds{"no_slip", "free_slip", "symmetry", "periodic"};
+    for (int side = 0; side < 4; ++side)
+      s.boundary[side] = boundaryFromName(b.text(sideName(side), std::nullopt, kinds));
+    b.rejectUnknown();
+    for (int axis = 0; axis < 2; ++axis) {
+      const bool lo = s.boundary[2 * axis] == BoundaryType::Periodic;
+      const bool hi = s.boundary[2 * axis + 1] == BoundaryType::Periodic;
+      if (lo != hi)
+        fail(b.key(sideName(lo ? 2 * axis + 1 : 2 * axis)), b.child(sideName(lo ? 2 * axis + 1 : 2 * axis)),
+             std::string("must be periodic too: ") + sideName(lo ? 2 * axis : 2 * axis + 1) + " is periodic");
+      const double length = axis == 0 ? s.width() : s.height();
+      const double support = kernelSupportInH(s.kernel) * s.h();
+      if (lo && std::abs(length / s.dx - std::round(length / s.dx)) > 1e-6)
+        fail(b.key(sideName(2 * axis)), b.child(sideName(2 * axis)),
+             "periodic needs the domain length " + num(length) + " to be a multiple of dx " + num(s.dx));
+      if (lo && length < 2 * support)
+        fail(b.key(sideName(2 * axis)), b.child(sideName(2 * axis)),
+             "periodic needs the domain length " + num(length) + " >= twice the kernel support " +
+                 num(support));
+    }
+  }
+  {
+    MapReader ph(top.child("phases"), "phases");
+    for (int phase : {kLiquid, kGas}) {
+      if (!ph.has(phaseName(phase))) continue;
+      MapReader r(ph.child(phaseName(phase)), ph.key(phaseName(phase)));
+      s.phases[phase] = readPhase(r, phase);
+    }
+    ph.rejectUnknown();
+    if (!s.phases[kLiquid].present && !s.phases[kGas].present)
+      fail("phases", top.child("phases"), "define at least one of liquid, gas");
+  }
+  auto definedPhase = [&](MapReader& r, const std::string& k, std::optional<std::string> def,
+                          bool allowNone) {
+    std::vector<std::string> allowed{"liquid", "gas"};
+    if (allowNone) allowed.push_back("none");
+    const std::string name = r.text(k, def, allowed);
+    if (name == "none") return -1;
+    const int phase = phaseFromName(name);
+    if (!s.phases[phase].present) fail(r.key(k), r.child(k), "phase is not defined under phases");
+    return phase;
+  };
+  s.fillPhase = definedPhase(top, "fill", std::string("none"), true);
+  if (top.has("bodies")) {
+    const YAML::Node list = top.child("bodies");
+    if (!list.IsSequence()) fail("bodies", list, "must be a list");
+    for (size_t i = 0; i < list.size(); ++i) {
+      MapReader r(list[i], "bodies." + std::to_string(i));
+      Body b;
+      b.shape = r.text("shape", std::nullopt, {"circle", "box"}) == "circle" ? Body::Shape::Circle
+                                                                             : Body::Shape::Box;
+      b.phase = definedPhase(r, "phase", std::nullopt, false);
+      b.velocity = r.vec2("velocity", Vec2::Zero());
+      if (b.shape == Body::Shape::Circle) {
+        b.center = r.vec2("center", std::nullopt);
+        b.radius = r.number("radius", std::nullopt, 0, kInf, true);
+        const Vec2 c = b.center;
+        if (c.x() < s.xmin || c.x() > s.xmax || c.y() < s.ymin || c.y() > s.ymax)
+          fail(r.key("center"), r.child("center"),
+               "drop centre must lie inside the domain [" + num(s.xmin) + ", " + num(s.xmax) + "] x [" +
+                   num(s.ymin) + ", " + num(s.ymax) + "]");
+        if (b.radius < 2 * s.dx)
+          fail(r.key("radius"), r.child("radius"), "must be at least 2 dx = " + num(2 * s.dx));
+      } else {
+        b.lo = r.vec2("min", std::nullopt);
+        b.hi = r.vec2("max", std::nullopt);
+        if (b.hi.x() <= b.lo.x() || b.hi.y() <= b.lo.y())
+          fail(r.key("max"), r.child("max"), "must be above min in x and y");
+        if (b.hi.x() <= s.xmin || b.lo.x() >= s.xmax || b.hi.y() <= s.ymin || b.lo.y() >= s.ymax)
+          fail(r.key("min"), r.child("min"), "box does not overlap the domain");
+      }
+      r.rejectUnknown();
+      s.bodies.push_back(b);
+    }
+  }
+  if (s.fillPhase < 0 && s.bodies.empty()) fail("bodies", top.child("bodies"), "no fluid: give bodies or a fill phase");
+  s.gravity = top.vec2("gravity", Vec2::Zero());
+  {
+    MapReader t(top.child("time"), "time");
+    const YAML::Node dt = t.child("dt");
+    if (dt.IsScalar() && dt.Scalar() == "adaptive") {
+      s.fixedDt.reset();
+    } else {
+      s.fixedDt = t.number("dt", std::nullopt, 0, 1, true);
+    }
+    s.endTime = t.number("end", std::nullopt, 0, kInf, true);
+    t.rejectUnknown();
+  }
+  if (top.has("output")) {
+    MapReader o(top.child("output"), "output");
+    s.outputInterval = o.number("interval", s.endTime / 100, 0, kInf, true);
+    s.frameInterval = o.number("frame_interval", s.outputInterval * 10, 0, kInf, true);
+    s.writeFrames = o.flag("frames", true);
+    o.rejectUnknown();
+  } else {
+    s.outputInterval = s.endTime / 100;
+    s.frameInterval = s.endTime / 10;
+  }
+  top.rejectUnknown();
+  return s;
+}
+
+}  // namespace
+
+std::pair<std::string, std::string> parseOverride(const std::string& item) {
+  const auto eq = item.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SceneError("--set '" + item + "': expected key=value, e.g. phases.liquid.mu=0.1");
+  return {item.substr(0, eq), item.substr(eq + 1)};
+}
+
+Scene loadSceneText(const std::string& yamlText, const Overrides& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(yamlText);
+  } catch (const YAML::Exception& e) {
+    throw SceneError("scene: not valid YAML: " + std::string(e.what()));
+  }
+  if (!root.IsMap()) throw SceneError("scene: the top level must be a mapping of keys");
+  for (const auto& [k, v] : overrides) applyOverride(root, k, v);
+  Scene s;
+  try {
+    s = buildScene(root);
+  } catch (const std::invalid_argument& e) {
+    throw SceneError(std::string("scene: ") + e.what());
+  } catch (const YAML::Exception& e) {
+    throw SceneError(std::string("scene: ") + e.what());
+  }
+  YAML::Emitter out;
+  out << root;
+  s.text = out.c_str();
+  return s;
+}
+
+Scene loadSceneFile(const std::string& path, const Overrides& overrides) {
+  std::ifstream in(path);
+  if (!in) throw SceneError("scene: cannot read file '" + path + "'");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return loadSceneText(ss.str(), overrides);
+}
+
+}  // namespace droplet_sph

@@ -1,0 +1,407 @@
+#include "droplet_sph/core/Solver.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace droplet_sph {
+
+const char* dtLimitName(DtLimit l) {
+  switch (l) {
+    case DtLimit::Fixed: return "fixed";
+    case DtLimit::Acoustic: return "acoustic (0.25 h/(c+|v|max))";
+    case DtLimit::Viscous: return "viscous (0.125 rho h^2/eta)";
+    case DtLimit::BodyForce: return "body force (0.25 sqrt(h/|g|))";
+  }
+  return "?";
+}
+
+namespace {
+// x^gamma without std::pow for the integer exponent of the liquid.
+inline double powGamma(double x, double gamma) {
+  if (gamma == 7.0) {
+    const double x2 = x * x, x3 = x2 * x;
+    return x3 * x3 * x;
+  }
+  return gamma == 1.0 ? x : std::pow(x, gamma);
+}
+}  // namespace
+
+Solver::Solver(const Scene& scene)
+    : scene_(scene), kernel_(scene.kernel, scene.h()) {
+  for (int ph : {kLiquid, kGas}) eta_[ph] = scene_.phases[ph].mu;
+  wallLayers_ = static_cast<int>(std::ceil(kernel_.support() / scene_.dx - 1e-9));
+  const double margin = (wallLayers_ + 1) * scene_.dx + kernel_.support();
+  gridLo_ = Vec2(scene_.xmin - margin, scene_.ymin - margin);
+  gridHi_ = Vec2(scene_.xmax + margin, scene_.ymax + margin);
+  // Number density of a full lattice: what every particle has at rest, walls included.
+  sigma0_ = 0.0;
+  for (int k = -wallLayers_ - 1; k <= wallLayers_ + 1; ++k)
+    for (int l = -wallLayers_ - 1; l <= wallLayers_ + 1; ++l)
+      sigma0_ += kernel_.W(scene_.dx * std::sqrt(double(k * k + l * l)));
+  fillLattice();
+  evaluateForces();
+  dt_ = chooseTimeStep();
+}
+
+void Solver::fillLattice() {
+  const Scene& s = scene_;
+  const int nx = static_cast<int>(std::lround(s.width() / s.dx));
+  const int ny = static_cast<int>(std::lround(s.height() / s.dx));
+  auto centre = [&](int i, int j) { return Vec2(s.xmin + (i + 0.5) * s.dx, s.ymin + (j + 0.5) * s.dx); };
+
+  std::vector<Vec2> r, v;
+  std::vector<int32_t> phase;
+  for (int j = 0; j < ny; ++j)
+    for (int i = 0; i < nx; ++i) {
+      const Vec2 p = centre(i, j);
+      int ph = s.fillPhase;
+      Vec2 vel = Vec2::Zero();
+      for (const Body& b : s.bodies)
+        if (b.contains(p)) {
+          ph = b.phase;
+          vel = b.velocity;
+        }
+      if (ph < 0) continue;
+      r.push_back(p);
+      v.push_back(vel);
+      phase.push_back(ph);
+    }
+  struct Wall {
+    Vec2 r;
+    bool noSlip;
+  };
+  std::vector<Wall> walls;
+  const int L = wallLayers_;
+  for (int j = -L; j < ny + L; ++j)
+    for (int i = -L; i < nx + L; ++i) {
+      const bool beyond[4] = {i < 0, i >= nx, j < 0, j >= ny};
+      bool wall = false, noSlip = false;
+      for (int side = 0; side < 4; ++side)
+        if (beyond[side] && s.isWall(side)) {
+          wall = true;
+          noSlip = noSlip || s.boundary[side] == BoundaryType::NoSlip;
+        }
+      if (wall) walls.push_back({centre(i, j), noSlip});
+    }
+
+  ps_.nFluid = r.size();
+  ps_.nWall = walls.size();
+  ps_.nGhost = 0;
+  ps_.resize(ps_.nFluid + ps_.nWall);
+  for (size_t i = 0; i < ps_.nFluid; ++i) {
+    ps_.r[i] = r[i];
+    ps_.v[i] = v[i];
+    ps_.phase[i] = phase[i];
+    ps_.m[i] = s.phases[phase[i]].rho0 / sigma0_;
+    ps_.id[i] = static_cast<int32_t>(i);
+  }
+  for (size_t k = 0; k < ps_.nWall; ++k) {
+    const size_t w = ps_.nFluid + k;
+    ps_.r[w] = walls[k].r;
+    ps_.phase[w] = kSolid;
+    ps_.noSlip[w] = walls[k].noSlip;
+    ps_.sigma[w] = sigma0_;  // wall volume = one lattice cell, fixed
+    ps_.m[w] = 0.0;          // walls carry no mass: in the number-density form m_j never enters
+    ps_.id[w] = static_cast<int32_t>(w);
+  }
+}
+
+// ------------------------------------------------------------------ integration
+
+void Solver::step() {
+  const double dt = dt_;
+  kick(0.5 * dt);
+  drift(dt);
+  applyDomainMaps();
+  checkState();
+  if ((steps_ + 1) % scene_.sortInterval == 0) sortFluidByCell();
+  evaluateForces();
+  kick(0.5 * dt);
+  time_ += dt;
+  ++steps_;
+  dt_ = chooseTimeStep();
+}
+
+void Solver::evaluateForces() {
+  buildGhosts();
+  findNeighbours();
+  computeNumberDensity();
+  computePressure();
+  copyToGhosts();
+  extrapolateWalls();
+  computeAccelerations();
+}
+
+void Solver::kick(double halfDt) {
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < ps_.nFluid; ++i) ps_.v[i] += halfDt * ps_.a[i];
+}
+
+void Solver::drift(double dt) {
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < ps_.nFluid; ++i) ps_.r[i] += dt * ps_.v[i];
+}
+
+void Solver::applyDomainMaps() {
+  const Scene& s = scene_;
+  const double lo[2] = {s.xmin, s.ymin}, hi[2] = {s.xmax, s.ymax};
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < ps_.nFluid; ++i) {
+    for (int axis = 0; axis < 2; ++axis) {
+      double& x = ps_.r[i][axis];
+      const double length = hi[axis] - lo[axis];
+      if (x < lo[axis]) {
+        if (s.boundary[2 * axis] == BoundaryType::Periodic) x += length;
+        else if (s.boundary[2 * axis] == BoundaryType::Symmetry) {
+          x = 2 * lo[axis] - x;
+          ps_.v[i][axis] = -ps_.v[i][axis];
+        }
+      } else if (x >= hi[axis]) {
+        if (s.boundary[2 * axis + 1] == BoundaryType::Periodic) x -= length;
+        else if (s.boundary[2 * axis + 1] == BoundaryType::Symmetry) {
+          x = 2 * hi[axis] - x;
+          ps_.v[i][axis] = -ps_.v[i][axis];
+        }
+      }
+    }
+  }
+}
+
+void Solver::checkState() const {
+  const Scene& s = scene_;
+  const double out = wallLayers_ * s.dx;  // beyond the wall layers: left the computed region
+  for (size_t i = 0; i < ps_.nFluid; ++i) {
+    const Vec2& r = ps_.r[i];
+    const Vec2& v = ps_.v[i];
+    std::string what;
+    if (!r.allFinite() || !v.allFinite()) what = "has a non-finite position or velocity";
+    else if (r.x() < s.xmin - out) what = "left the domain through the left side";
+    else if (r.x() > s.xmax + out) what = "left the domain through the right side";
+    else if (r.y() < s.ymin - out) what = "left the domain through the bottom";
+    else if (r.y() > s.ymax + out) what = "left the domain through the top";
+    if (what.empty()) continue;
+    std::ostringstream msg;
+    msg << "blow-up at step " << steps_ + 1 << ", t = " << time_ + dt_ << ": particle " << ps_.id[i] << " ("
+        << phaseName(ps_.phase[i]) << ") at (" << r.x() << ", " << r.y() << ") v = (" << v.x() << ", "
+        << v.y() << ") " << what;
+    throw BlowUpError(msg.str());
+  }
+}
+
+size_t Solver::wallPenetrations() const {
+  const Scene& s = scene_;
+  size_t n = 0;
+  for (size_t i = 0; i < ps_.nFluid; ++i) {
+    const Vec2& r = ps_.r[i];
+    n += (s.isWall(kLeft) && r.x() < s.xmin) || (s.isWall(kRight) && r.x() > s.xmax) ||
+         (s.isWall(kBottom) && r.y() < s.ymin) || (s.isWall(kTop) && r.y() > s.ymax);
+  }
+  return n;
+}
+
+// ------------------------------------------------------------------ neighbours
+
+void Solver::sortFluidByCell() {
+  const size_t n = ps_.nFluid;
+  std::vector<std::pair<int, uint32_t>> key(n);
+  for (size_t i = 0; i < n; ++i) key[i] = {grid_.cellOf(ps_.r[i]), static_cast<uint32_t>(i)};
+  std::stable_sort(key.begin(), key.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  auto permute = [&](auto& field) {
+    auto copy = field;
+    for (size_t k = 0; k < n; ++k) field[k] = copy[key[k].second];
+  };
+  permute(ps_.r);
+  permute(ps_.v);
+  permute(ps_.a);
+  permute(ps_.m);
+  permute(ps_.phase);
+  permute(ps_.id);
+}
+
+void Solver::buildGhosts() {
+  const Scene& s = scene_;
+  const double support = kernel_.support();
+  const size_t base = ps_.nFluid + ps_.nWall;
+  ps_.ghosts.clear();
+  ps_.resize(base);
+  const double lo[2] = {s.xmin, s.ymin}, hi[2] = {s.xmax, s.ymax};
+  // Axis by axis, so that corner images (ghosts of ghosts) appear.
+  for (int axis = 0; axis < 2; ++axis) {
+    const size_t nGhostsBefore = ps_.ghosts.size();
+    auto candidate = [&](size_t k, const GhostMap& map) {
+      const double x = map.position(ps_.r[map.source])[axis];
+      const double length = hi[axis] - lo[axis];
+      auto add = [&](double sign, double offset) {
+        GhostMap g = map;
+        double& sc = axis == 0 ? g.sx : g.sy;
+        double& of = axis == 0 ? g.ox : g.oy;
+        sc *= sign;
+        of = sign * of + offset;
+        ps_.ghosts.push_back(g);
+      };
+      if (x - lo[axis] < support) {
+        if (s.boundary[2 * axis] == BoundaryType::Symmetry) add(-1.0, 2 * lo[axis]);
+        if (s.boundary[2 * axis] == BoundaryType::Periodic) add(1.0, length);
+      }
+      if (hi[axis] - x < support) {
+        if (s.boundary[2 * axis + 1] == BoundaryType::Symmetry) add(-1.0, 2 * hi[axis]);
+        if (s.boundary[2 * axis + 1] == BoundaryType::Periodic) add(1.0, -length);
+      }
+      (void)k;
+    };
+    for (size_t i = 0; i < ps_.nFluid; ++i) candidate(i, GhostMap{static_cast<int32_t>(i)});
+    for (size_t g = 0; g < nGhostsBefore; ++g) candidate(g, GhostMap(ps_.ghosts[g]));
+  }
+  ps_.nGhost = ps_.ghosts.size();
+  ps_.resize(base + ps_.nGhost);
+  for (size_t g = 0; g < ps_.nGhost; ++g) {
+    const GhostMap& map = ps_.ghosts[g];
+    const size_t k = base + g, src = map.source;
+    ps_.r[k] = map.position(ps_.r[src]);
+    ps_.v[k] = map.velocity(ps_.v[src]);
+    ps_.m[k] = ps_.m[src];
+    ps_.phase[k] = ps_.phase[src];
+    ps_.id[k] = ps_.id[src];
+  }
+}
+
+void Solver::findNeighbours() {
+  grid_.build(ps_.r, gridLo_, gridHi_, kernel_.support());
+  const size_t nF = ps_.nFluid;
+  const ParticleSet& ps = ps_;
+  // Fluid rows see everything; wall rows see only fluid (and fluid ghosts).
+  pairBuilder_.build(ps_.r, nF + ps_.nWall, grid_, kernel_,
+                     [&](size_t i, int32_t j) { return i < nF || !ps.isWall(j); }, pairs_);
+}
+
+// ------------------------------------------------------------------ physics
+
+// Hu & Adams number density (the summation form of the continuity equation, eq. 5):
+// sigma_i = sum_j W_ij over all neighbours of any phase, walls included; rho_i = m_i sigma_i.
+void Solver::computeNumberDensity() {
+  const double w0 = kernel_.W(0.0);
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < ps_.nFluid; ++i) {
+    double sum = w0;
+    for (uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) sum += pairs_.W[k];
+    ps_.sigma[i] = sum;
+    ps_.rho[i] = ps_.m[i] * sum;
+  }
+}
+
+// Tait equation of state per phase, paper eq. 7 in the form p = P0((rho/rho0)^gamma - 1) + b
+// (the printed form without "-1" gives each phase a different pressure at rest).
+void Solver::computePressure() {
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < ps_.nFluid; ++i) {
+    const PhaseProps& ph = scene_.phases[ps_.phase[i]];
+    ps_.p[i] = ph.P0 * (powGamma(ps_.rho[i] / ph.rho0, ph.gamma) - 1.0) + ph.background;
+  }
+}
+
+void Solver::copyToGhosts() {
+  const size_t base = ps_.ghostBegin();
+#pragma omp parallel for schedule(static)
+  for (size_t g = 0; g < ps_.nGhost; ++g) {
+    const size_t k = base + g, src = ps_.ghosts[g].source;
+    ps_.sigma[k] = ps_.sigma[src];
+    ps_.rho[k] = ps_.rho[src];
+    ps_.p[k] = ps_.p[src];
+  }
+}
+
+// Generalized wall boundary condition (Adami, Hu & Adams 2012), fixed walls (a_w = 0):
+//   p_w = (sum_f p_f W_wf + g . sum_f rho_f (r_w - r_f) W_wf) / sum_f W_wf,
+//   v_w = 2 v_wall - sum_f v_f W_wf / sum_f W_wf   (no-slip, used by the viscous term only).
+void Solver::extrapolateWalls() {
+  const Vec2 g = scene_.gravity;
+  const size_t w0 = ps_.wallBegin(), w1 = w0 + ps_.nWall;
+#pragma omp parallel for schedule(static)
+  for (size_t w = w0; w < w1; ++w) {
+    double sumW = 0.0, sumPW = 0.0;
+    Vec2 sumRhoRW = Vec2::Zero(), sumVW = Vec2::Zero();
+    for (uint32_t k = pairs_.start[w]; k < pairs_.start[w + 1]; ++k) {
+      const int32_t f = pairs_.j[k];
+      const double W = pairs_.W[k];
+      sumW += W;
+      sumPW += ps_.p[f] * W;
+      sumRhoRW += ps_.rho[f] * W * Vec2(pairs_.dx[k], pairs_.dy[k]);
+      sumVW += W * ps_.v[f];
+    }
+    if (sumW > 0.0) {
+      ps_.p[w] = (sumPW + g.dot(sumRhoRW)) / sumW;
+      ps_.v[w] = -sumVW / sumW;
+    } else {
+      ps_.p[w] = 0.0;
+      ps_.v[w] = Vec2::Zero();
+    }
+  }
+}
+
+// Momentum equation (paper eq. 6) in the Hu-Adams inter-particle form, F = dW/dr:
+//   pressure:  -(1/m_i) sum_j (p_i/sigma_i^2 + p_j/sigma_j^2) F_ij e_ij
+//   viscosity: (1/m_i) sum_j 2 eta_i eta_j/(eta_i + eta_j) (1/sigma_i^2 + 1/sigma_j^2) F_ij v_ij/r_ij
+//   body force g.
+// A wall pair uses the wall's extrapolated p and, for no-slip, its mirrored velocity;
+// a free-slip wall pair has no viscous part. The harmonic-mean eta of a wall pair is the fluid's.
+void Solver::computeAccelerations() {
+  const Vec2 g = scene_.gravity;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < ps_.nFluid; ++i) {
+    const double invS2i = 1.0 / (ps_.sigma[i] * ps_.sigma[i]);
+    const double pTermI = ps_.p[i] * invS2i;
+    const double etaI = eta_[ps_.phase[i]];
+    const Vec2 vi = ps_.v[i];
+    Vec2 force = Vec2::Zero();
+    for (uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
+      const int32_t j = pairs_.j[k];
+      const double Fr = pairs_.Fr[k];
+      const double invS2j = 1.0 / (ps_.sigma[j] * ps_.sigma[j]);
+      force -= (pTermI + ps_.p[j] * invS2j) * Fr * Vec2(pairs_.dx[k], pairs_.dy[k]);
+      double etaIJ;
+      if (ps_.phase[j] == kSolid) {
+        if (!ps_.noSlip[j]) continue;
+        etaIJ = etaI;
+      } else {
+        const double etaJ = eta_[ps_.phase[j]];
+        etaIJ = etaI + etaJ > 0.0 ? 2.0 * etaI * etaJ / (etaI + etaJ) : 0.0;
+      }
+      force += etaIJ * (invS2i + invS2j) * Fr * (vi - ps_.v[j]);
+    }
+    ps_.a[i] = force / ps_.m[i] + g;
+  }
+}
+
+double Solver::chooseTimeStep() {
+  const double h = kernel_.h();
+  double vmax2 = 0.0, cmax = 0.0, minNuInv = std::numeric_limits<double>::infinity();
+  for (size_t i = 0; i < ps_.nFluid; ++i) vmax2 = std::max(vmax2, ps_.v[i].squaredNorm());
+  for (int ph : {kLiquid, kGas}) {
+    const PhaseProps& p = scene_.phases[ph];
+    if (!p.present) continue;
+    cmax = std::max(cmax, p.c0);
+    if (p.mu > 0.0) minNuInv = std::min(minNuInv, p.rho0 / p.mu);
+  }
+  double limit = 0.25 * h / (cmax + std::sqrt(vmax2));
+  dtLimit_ = DtLimit::Acoustic;
+  const double viscous = 0.125 * minNuInv * h * h;
+  if (viscous < limit) {
+    limit = viscous;
+    dtLimit_ = DtLimit::Viscous;
+  }
+  const double gNorm = scene_.gravity.norm();
+  if (gNorm > 0.0 && 0.25 * std::sqrt(h / gNorm) < limit) {
+    limit = 0.25 * std::sqrt(h / gNorm);
+    dtLimit_ = DtLimit::BodyForce;
+  }
+  if (scene_.fixedDt && *scene_.fixedDt <= limit) {
+    dtLimit_ = DtLimit::Fixed;
+    return *scene_.fixedDt;
+  }
+  return limit;
+}
+
+}  // namespace droplet_sph
