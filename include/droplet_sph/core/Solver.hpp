@@ -28,6 +28,15 @@ public:
   // Advances one time step. Throws BlowUpError if the state became invalid.
   void step();
 
+  // Sets the velocity of every fluid particle to f(position, phase) and re-evaluates
+  // the forces (initial velocity fields, tests).
+  template <class F>
+  void setVelocity(F&& f) {
+    for (size_t i = 0; i < ps_.nFluid; ++i) ps_.v[i] = f(ps_.r[i], ps_.phase[i]);
+    evaluateForces();
+    dt_ = chooseTimeStep();
+  }
+
   const Scene& scene() const { return scene_; }
   const ParticleSet& particles() const { return ps_; }
   const Kernel& kernel() const { return kernel_; }
