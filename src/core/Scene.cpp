@@ -33,6 +33,7 @@ std::string num(double v) {
 class MapReader {
 public:
   MapReader(const YAML::Node& node, std::string path) : node_(node), path_(std::move(path)) {
+    if (!node_.IsDefined()) fail(path_, node_, "required section is missing");
     if (!node_.IsMap()) fail(path_.empty() ? "(root)" : path_, node_, "must be a mapping");
   }
 

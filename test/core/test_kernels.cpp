@@ -81,7 +81,11 @@ INSTANTIATE_TEST_SUITE_P(AllKernels, KernelTest,
                                            Case{KernelType::WendlandC2, 1.3, 1.6e-2, 7.5e-2},
                                            Case{KernelType::WendlandC2, 2.0, 1.8e-3, 1.3e-2},
                                            Case{KernelType::WendlandC4, 1.5, 4.5e-3, 2.7e-2},
-                                           Case{KernelType::WendlandC4, 2.0, 6.3e-4, 5.0e-3}));
+                                           Case{KernelType::WendlandC4, 2.0, 6.3e-4, 5.0e-3}),
+                         [](const ::testing::TestParamInfo<Case>& info) {
+                           return std::string(kernelTypeName(info.param.type)) + "_h" +
+                                  std::to_string(static_cast<int>(10 * info.param.hOverDx + 0.5));
+                         });
 
 TEST(KernelNames, RoundTripAndReject) {
   for (auto t : {KernelType::QuinticSpline, KernelType::WendlandC2, KernelType::WendlandC4})

@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages droplet_sph needs; skips what is already installed.
+set -euo pipefail
+PACKAGES=(
+  # build + core
+  build-essential cmake pkg-config git
+  libeigen3-dev libhdf5-dev libyaml-cpp-dev libgtest-dev libgmock-dev libbenchmark-dev
+  # ROS 1 from Debian's archive (node, messages, rostest)
+  catkin ros-base-dev libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libstd-srvs-dev
+  ros-message-generation librostest-dev python3-rostest python3-roslaunch python3-rosbag librosbag-dev
+  # tools, plots
+  hdf5-tools python3-h5py python3-matplotlib python3-numpy
+)
+missing=()
+for p in "${PACKAGES[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if (( ${#missing[@]} == 0 )); then
+  echo "setup: all ${#PACKAGES[@]} packages present"
+  exit 0
+fi
+SUDO=""
+if (( EUID != 0 )); then SUDO="sudo"; fi
+echo "setup: installing ${missing[*]}"
+$SUDO apt-get update -qq
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

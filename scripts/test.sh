@@ -1,0 +1,18 @@
+#!/usr/bin/env bash
+# Installs what is needed, builds, and runs every test; exits nonzero if any fails.
+#  1. the full package (core + CLI + ROS layer) in build/, all tests with ctest;
+#  2. the core alone (DROPLET_SPH_WITH_ROS=OFF) in build-core/, to prove the numerics
+#     build and pass without ROS.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+bash scripts/setup.sh
+export PATH=/usr/bin:$PATH
+export ROS_HOME=$PWD/build/ros_home ROS_LOG_DIR=$PWD/build/ros_home/log
+export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
+
+bash scripts/build.sh
+(cd build && ctest --output-on-failure -j 1)
+
+BUILD_DIR=build-core CMAKE_ARGS="-DDROPLET_SPH_WITH_ROS=OFF -DDROPLET_SPH_BUILD_BENCH=OFF" bash scripts/build.sh
+(cd build-core && ctest --output-on-failure -j 1)
+echo "test: all tests passed"

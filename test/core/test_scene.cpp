@@ -1,0 +1,135 @@
+// Scene loading: a valid scene and the shipped scenes load; --set overrides apply; every
+// kind of bad input gives a one-line SceneError naming the key, the value and what is allowed.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "TestUtil.hpp"
+
+using namespace droplet_sph;
+
+namespace {
+
+const char* kValid = R"(
+name: valid
+domain: {xmin: 0, xmax: 0.5, ymin: 0, ymax: 0.5}
+resolution: {dx: 0.5/50, kernel: wendland_c4, h_over_dx: 1.5}
+boundaries: {left: symmetry, right: free_slip, bottom: no_slip, top: free_slip}
+phases:
+  liquid: {rho0: 1000, mu: 0.001, c0: 20}
+  gas: {rho0: 1.2, mu: 1.8e-5, P0: 100}
+fill: gas
+bodies:
+  - {shape: circle, phase: liquid, center: [0, 0.1], radius: 0.1, velocity: [0, -1]}
+gravity: [0, -9.8]
+time: {dt: 1e-5, end: 0.2}
+output: {interval: 0.01, frame_interval: 0.05}
+)";
+
+TEST(Scene, LoadsValidSceneWithDerivedValues) {
+  const Scene s = loadSceneText(kValid);
+  EXPECT_EQ(s.name, "valid");
+  EXPECT_DOUBLE_EQ(s.dx, 0.01);
+  EXPECT_EQ(s.kernel, KernelType::WendlandC4);
+  EXPECT_DOUBLE_EQ(s.h(), 0.015);
+  EXPECT_EQ(s.boundary[kLeft], BoundaryType::Symmetry);
+  EXPECT_EQ(s.boundary[kBottom], BoundaryType::NoSlip);
+  EXPECT_DOUBLE_EQ(s.phases[kLiquid].P0, 1000 * 20.0 * 20.0 / 7.0);  // P0 = rho0 c0^2 / gamma
+  EXPECT_DOUBLE_EQ(s.phases[kGas].gamma, 1.4);                      // default for the gas
+  EXPECT_DOUBLE_EQ(s.phases[kGas].c0, std::sqrt(1.4 * 100 / 1.2));
+  ASSERT_EQ(s.bodies.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.bodies[0].velocity.y(), -1.0);
+  ASSERT_TRUE(s.fixedDt.has_value());
+  EXPECT_DOUBLE_EQ(*s.fixedDt, 1e-5);
+  EXPECT_DOUBLE_EQ(s.gravity.y(), -9.8);
+}
+
+TEST(Scene, OverridesApplyToNestedKeysAndListItems) {
+  const Scene s = loadSceneText(kValid, {{"phases.liquid.mu", "0.5"},
+                                         {"bodies.0.radius", "0.2"},
+                                         {"time.dt", "adaptive"},
+                                         {"resolution.dx", "0.5/25"}});
+  EXPECT_DOUBLE_EQ(s.phases[kLiquid].mu, 0.5);
+  EXPECT_DOUBLE_EQ(s.bodies[0].radius, 0.2);
+  EXPECT_FALSE(s.fixedDt.has_value());
+  EXPECT_DOUBLE_EQ(s.dx, 0.02);
+  EXPECT_NE(s.text.find("0.2"), std::string::npos);  // the stored text has the overrides
+  EXPECT_EQ(parseOverride("a.b=c=d"), (std::pair<std::string, std::string>{"a.b", "c=d"}));
+  EXPECT_THROW(parseOverride("novalue"), SceneError);
+}
+
+TEST(Scene, ShippedScenesLoad) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(test::sourcePath("config/scenes"))) {
+    if (e.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(loadSceneFile(e.path().string())) << e.path();
+    ++n;
+  }
+  EXPECT_GE(n, 1);
+}
+
+struct Bad {
+  const char* what;
+  Overrides sets;
+  const char* yaml;          // replaces the valid scene when set
+  std::vector<const char*> mustContain;  // substrings of the message
+};
+
+class BadScene : public ::testing::TestWithParam<Bad> {};
+
+TEST_P(BadScene, IsRejectedWithAOneLineMessage) {
+  const Bad& b = GetParam();
+  try {
+    loadSceneText(b.yaml ? b.yaml : kValid, b.sets);
+    FAIL() << b.what << ": no error";
+  } catch (const SceneError& e) {
+    const std::string msg = e.what();
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+    for (const char* s : b.mustContain) EXPECT_NE(msg.find(s), std::string::npos) << b.what << ": " << msg;
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Kinds, BadScene,
+    ::testing::Values(
+        Bad{"negative dx", {{"resolution.dx", "-0.01"}}, nullptr, {"resolution.dx", "-0.01", "allowed range"}},
+        Bad{"dx not dividing the domain", {{"resolution.dx", "0.03"}}, nullptr, {"resolution.dx", "multiple"}},
+        Bad{"missing key", {}, "domain: {xmax: 1, ymax: 1}\nresolution: {dx: 0.1}\n", {"boundaries", "missing"}},
+        Bad{"unknown key", {{"phases.liquid.muu", "1"}}, nullptr, {"phases.liquid.muu", "unknown key", "mu"}},
+        Bad{"unknown top-level key", {{"gravityy", "[0, 1]"}}, nullptr, {"gravityy", "unknown key"}},
+        Bad{"wrong type", {{"phases.liquid.rho0", "heavy"}}, nullptr, {"phases.liquid.rho0", "heavy", "number"}},
+        Bad{"unknown phase", {{"bodies.0.phase", "oil"}}, nullptr, {"bodies.0.phase", "oil", "liquid, gas"}},
+        Bad{"drop outside domain", {{"bodies.0.center", "[2, 0.1]"}}, nullptr, {"bodies.0.center", "inside the domain"}},
+        Bad{"unknown kernel", {{"resolution.kernel", "cubic"}}, nullptr, {"resolution.kernel", "cubic", "quintic"}},
+        Bad{"unknown boundary", {{"boundaries.top", "sticky"}}, nullptr, {"boundaries.top", "sticky", "no_slip"}},
+        Bad{"one-sided periodic", {{"boundaries.left", "periodic"}}, nullptr, {"boundaries.right", "periodic"}},
+        Bad{"both c0 and P0", {{"phases.liquid.P0", "10"}}, nullptr, {"phases.liquid", "exactly one of c0 or P0"}},
+        Bad{"negative viscosity", {{"phases.gas.mu", "-1"}}, nullptr, {"phases.gas.mu", "-1", "[0, inf]"}},
+        Bad{"gamma out of range", {{"phases.liquid.gamma", "20"}}, nullptr, {"phases.liquid.gamma", "20", "[1, 10]"}},
+        Bad{"h/dx out of range", {{"resolution.h_over_dx", "0.1"}}, nullptr, {"resolution.h_over_dx", "[0.5, 3]"}},
+        Bad{"xmax below xmin", {{"domain.xmax", "-1"}}, nullptr, {"domain.xmax", "-1"}},
+        Bad{"gravity not a vector", {{"gravity", "9.8"}}, nullptr, {"gravity", "two numbers"}},
+        Bad{"fill phase undefined", {{"fill", "gas"}, {"phases.gas", "~"}}, nullptr, {"fill", "not defined"}},
+        Bad{"bad dt", {{"time.dt", "0"}}, nullptr, {"time.dt", "allowed range"}},
+        Bad{"radius below two dx", {{"bodies.0.radius", "0.001"}}, nullptr, {"bodies.0.radius", "2 dx"}},
+        Bad{"bad list index in --set", {{"bodies.3.radius", "0.1"}}, nullptr, {"bodies.3.radius", "index"}},
+        Bad{"not YAML", {}, "domain: [unclosed", {"not valid YAML"}},
+        Bad{"non-numeric fraction", {{"resolution.dx", "0.5/x"}}, nullptr, {"resolution.dx", "0.5/x"}},
+        Bad{"frames flag not boolean", {{"output.frames", "maybe"}}, nullptr, {"output.frames", "true or false"}}),
+    [](const ::testing::TestParamInfo<Bad>& info) {
+      std::string name = info.param.what;
+      for (char& c : name)
+        if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
+      return name;
+    });
+
+TEST(Scene, MissingFileIsAClearError) {
+  try {
+    loadSceneFile("/nonexistent/scene.yaml");
+    FAIL();
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("/nonexistent/scene.yaml"), std::string::npos);
+  }
+}
+
+}  // namespace
