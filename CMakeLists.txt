@@ -37,6 +37,10 @@ if(DROPLET_SPH_WITH_ROS)
     CATKIN_DEPENDS roscpp std_msgs sensor_msgs message_runtime)
 endif()
 
+# Executables land in build/devel/lib/droplet_sph in both modes (where catkin and rosrun
+# look for them), so scripts have one path.
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/devel/lib/${PROJECT_NAME})
+
 # ---------------------------------------------------------------- core (no ROS)
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
 add_library(droplet_sph_core ${CORE_SOURCES})

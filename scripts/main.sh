@@ -6,6 +6,6 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 bash scripts/build.sh
 OUT=${OUT:-out/default}
-build/droplet_sph_run config/scenes/default.yaml --out "$OUT" "$@"
+build/devel/lib/droplet_sph/droplet_sph_run config/scenes/default.yaml --out "$OUT" "$@"
 echo "main: summary in $OUT/summary.json"
 cat "$OUT/summary.json"
