@@ -71,6 +71,9 @@ if(DROPLET_SPH_BUILD_TESTS)
     COMMAND droplet_sph_run ${CMAKE_CURRENT_SOURCE_DIR}/config/scenes/default.yaml
             --out ${CMAKE_CURRENT_BINARY_DIR}/cli_test_bad --set resolution.dx=-1)
   set_tests_properties(cli_rejects_bad_key PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME cli_blowup_exits_3_and_keeps_output
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/check_blowup.sh $<TARGET_FILE:droplet_sph_run>
+            ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/blowup.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_test_blowup)
 endif()
 
 # ---------------------------------------------------------------- benchmarks

@@ -1,5 +1,7 @@
 #include "droplet_sph/core/Solver.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -110,28 +112,56 @@ void Solver::fillLattice() {
 
 // ------------------------------------------------------------------ integration
 
+namespace {
+// Adds the wall-clock time since the last lap to a timing slot.
+class Lap {
+public:
+  Lap() : t_(omp_get_wtime()) {}
+  void operator()(double& slot) {
+    const double now = omp_get_wtime();
+    slot += now - t_;
+    t_ = now;
+  }
+
+private:
+  double t_;
+};
+}  // namespace
+
 void Solver::step() {
+  Lap lap;
   const double dt = dt_;
   kick(0.5 * dt);
   drift(dt);
   applyDomainMaps();
   checkState();
+  lap(timings_.integrate);
   if ((steps_ + 1) % scene_.sortInterval == 0) sortFluidByCell();
+  lap(timings_.neighbours);
   evaluateForces();
+  lap = Lap();
   kick(0.5 * dt);
   time_ += dt;
   ++steps_;
+  lap(timings_.integrate);
   dt_ = chooseTimeStep();
+  lap(timings_.dt);
 }
 
 void Solver::evaluateForces() {
+  Lap lap;
   buildGhosts();
+  lap(timings_.ghosts);
   findNeighbours();
+  lap(timings_.neighbours);
   computeNumberDensity();
   computePressure();
   copyToGhosts();
+  lap(timings_.density);
   extrapolateWalls();
+  lap(timings_.walls);
   computeAccelerations();
+  lap(timings_.forces);
 }
 
 void Solver::kick(double halfDt) {

@@ -58,7 +58,8 @@ public:
              Accept&& accept, PairList& out);
 
 private:
-  struct Buffer {
+  // One per thread; aligned to a cache line so that the threads' push_backs do not false-share.
+  struct alignas(64) Buffer {
     std::vector<int32_t> j;
     std::vector<double> W, Fr, dx, dy;
     void clear() { j.clear(); W.clear(); Fr.clear(); dx.clear(); dy.clear(); }

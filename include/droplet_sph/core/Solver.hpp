@@ -21,6 +21,12 @@ struct BlowUpError : std::runtime_error {
 enum class DtLimit { Fixed, Acoustic, Viscous, BodyForce };
 const char* dtLimitName(DtLimit l);
 
+// Wall-clock seconds spent in each part of the step, summed over the run.
+struct StepTimings {
+  double integrate = 0, ghosts = 0, neighbours = 0, density = 0, walls = 0, forces = 0, dt = 0;
+  double total() const { return integrate + ghosts + neighbours + density + walls + forces + dt; }
+};
+
 class Solver {
 public:
   explicit Solver(const Scene& scene);
@@ -49,6 +55,7 @@ public:
   double latticeNumberDensity() const { return sigma0_; }
   // Fluid particles that lie beyond a wall surface (should stay 0).
   size_t wallPenetrations() const;
+  const StepTimings& timings() const { return timings_; }
 
 private:
   // -- set-up
@@ -84,6 +91,7 @@ private:
   DtLimit dtLimit_ = DtLimit::Fixed;
   int wallLayers_ = 0;
   Vec2 gridLo_, gridHi_;
+  StepTimings timings_;
 };
 
 }  // namespace droplet_sph
