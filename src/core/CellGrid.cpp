@@ -2,22 +2,8 @@
 
 #include <cmath>
 
-#include "droplet_sph/core/ParticleSet.hpp"
 
 namespace droplet_sph {
-
-void ParticleSet::resize(size_t n) {
-  r.resize(n, Vec2::Zero());
-  v.resize(n, Vec2::Zero());
-  a.resize(n, Vec2::Zero());
-  m.resize(n, 0.0);
-  sigma.resize(n, 0.0);
-  rho.resize(n, 0.0);
-  p.resize(n, 0.0);
-  phase.resize(n, kLiquid);
-  id.resize(n, -1);
-  noSlip.resize(n, 0);
-}
 
 void CellGrid::build(const std::vector<Vec2>& r, const Vec2& lo, const Vec2& hi, double cellSize) {
   lo_ = lo;

@@ -1,5 +1,7 @@
 #include "droplet_sph/core/Recorder.hpp"
 
+#include "droplet_sph/core/Analysis.hpp"
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -41,6 +43,8 @@ Recorder::Recorder(const std::string& outDir, const Scene& scene)
       rowInterval_(scene.outputInterval),
       frameInterval_(scene.frameInterval),
       writeFrames_(scene.writeFrames),
+      hasDrop_(scene.drop() != nullptr),
+      surfaceTension_(scene.surfaceTension.on),
       start_(std::chrono::steady_clock::now()) {
   std::error_code ec;
   std::filesystem::create_directories(outDir, ec);
@@ -73,7 +77,8 @@ void Recorder::writeRow(const Diagnostics& d) {
     haveInitial_ = true;
   }
   lastRowTime_ = d.time;
-  h5_->appendTimeseries({{"time", d.time},
+  history_.push_back(d);
+  std::vector<std::pair<std::string, double>> row{{"time", d.time},
                          {"step", double(d.step)},
                          {"dt", d.dt},
                          {"kinetic_energy", d.kineticEnergyLiquid},
@@ -84,7 +89,19 @@ void Recorder::writeRow(const Diagnostics& d) {
                          {"momentum_y", d.momentum.y()},
                          {"max_density_dev", d.maxDensityDev},
                          {"max_speed", d.maxSpeed},
-                         {"wall_penetrations", double(d.wallPenetrations)}});
+                         {"wall_penetrations", double(d.wallPenetrations)}};
+  if (hasDrop_) {
+    row.insert(row.end(), {{"liquid_com_x", d.liquidCentreOfMass.x()},
+                           {"liquid_com_y", d.liquidCentreOfMass.y()},
+                           {"semi_axis_x", d.semiAxisX},
+                           {"pressure_jump", d.pressureJump}});
+  }
+  if (surfaceTension_) {
+    row.insert(row.end(), {{"capillary_number", d.capillaryNumber},
+                           {"capillary_number_liquid", d.capillaryNumberLiquid},
+                           {"interface_particles", double(d.interfaceParticles)}});
+  }
+  h5_->appendTimeseries(row);
 }
 
 void Recorder::writeFrame(const Solver& solver) {
@@ -129,6 +146,8 @@ void Recorder::writeSummary(const Solver& solver, const std::string& status, con
     << jsonNumber(wall > 0 ? double(ps.nFluid) * solver.stepCount() / wall : 0.0) << ",\n";
   j << "  \"last_dt\": " << jsonNumber(solver.dt()) << ",\n";
   j << "  \"dt_limit\": " << jsonString(dtLimitName(solver.dtLimit())) << ",\n";
+  for (const auto& [name, value] : caseMetrics(solver.scene(), history_))
+    j << "  " << jsonString(name) << ": " << jsonNumber(value) << ",\n";
   j << "  \"final\": {\n";
   // The contact-angle and spread diagnostics belong to the wetting models (method.md 4);
   // until a scene has a contact line they are null.

@@ -328,6 +328,24 @@ Scene buildScene(const YAML::Node& root) {
   }
   if (s.fillPhase < 0 && s.bodies.empty()) fail("bodies", top.child("bodies"), "no fluid: give bodies or a fill phase");
   s.gravity = top.vec2("gravity", Vec2::Zero());
+  if (top.has("surface_tension")) {
+    MapReader st(top.child("surface_tension"), "surface_tension");
+    s.surfaceTension.on = true;
+    s.surfaceTension.alpha = st.number("alpha", std::nullopt, 0, kInf, true);
+    st.rejectUnknown();
+    if (!s.phases[kLiquid].present || !s.phases[kGas].present)
+      fail("surface_tension", top.child("surface_tension"), "needs both phases, liquid and gas");
+  }
+  if (top.has("velocity_field")) {
+    MapReader vf(top.child("velocity_field"), "velocity_field");
+    vf.text("type", std::nullopt, {"mode2_eq14"});
+    s.velocityField.on = true;
+    s.velocityField.V0 = vf.number("V0", std::nullopt, -kInf, kInf);
+    s.velocityField.r0 = vf.number("r0", std::nullopt, 0, kInf, true);
+    s.velocityField.center = vf.vec2("center", std::nullopt);
+    s.velocityField.atTime = vf.number("at_time", 0.0, 0, kInf);
+    vf.rejectUnknown();
+  }
   {
     MapReader t(top.child("time"), "time");
     const YAML::Node dt = t.child("dt");
@@ -354,6 +372,15 @@ Scene buildScene(const YAML::Node& root) {
 }
 
 }  // namespace
+
+// Paper eq. 14, V_y with the minus sign that makes the field divergence-free and mode 2
+// (stretch in x, squeeze in y), as method.md 5 explains.
+Vec2 VelocityField::operator()(const Vec2& p) const {
+  const double x = p.x() - center.x(), y = p.y() - center.y(), r = std::hypot(x, y);
+  if (r == 0.0) return Vec2::Zero();
+  const double e = std::exp(-r / r0);
+  return {V0 * (x / r0) * (1 - y * y / (r0 * r)) * e, -V0 * (y / r0) * (1 - x * x / (r0 * r)) * e};
+}
 
 std::pair<std::string, std::string> parseOverride(const std::string& item) {
   const auto eq = item.find('=');

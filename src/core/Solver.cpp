@@ -1,5 +1,7 @@
 #include "droplet_sph/core/Solver.hpp"
 
+#include "droplet_sph/core/SurfaceTension.hpp"
+
 #include <omp.h>
 
 #include <algorithm>
@@ -15,6 +17,7 @@ const char* dtLimitName(DtLimit l) {
     case DtLimit::Acoustic: return "acoustic (0.25 h/(c+|v|max))";
     case DtLimit::Viscous: return "viscous (0.125 rho h^2/eta)";
     case DtLimit::BodyForce: return "body force (0.25 sqrt(h/|g|))";
+    case DtLimit::Capillary: return "capillary (0.25 sqrt(rho_min h^3/(2 pi alpha)))";
   }
   return "?";
 }
@@ -45,6 +48,10 @@ Solver::Solver(const Scene& scene)
   fillLattice();
   evaluateForces();
   dt_ = chooseTimeStep();
+  if (scene_.velocityField.on && scene_.velocityField.atTime <= 0.0) {
+    setVelocity([&](const Vec2& r, int ph) { return ph == kLiquid ? scene_.velocityField(r) : Vec2(Vec2::Zero()); });
+    velocityFieldApplied_ = true;
+  }
 }
 
 void Solver::fillLattice() {
@@ -146,6 +153,12 @@ void Solver::step() {
   lap(timings_.integrate);
   dt_ = chooseTimeStep();
   lap(timings_.dt);
+  const VelocityField& field = scene_.velocityField;
+  if (field.on && !velocityFieldApplied_ && time_ >= field.atTime) {
+    // After the relaxation: the liquid takes the field, the gas is set to rest.
+    setVelocity([&](const Vec2& r, int ph) { return ph == kLiquid ? field(r) : Vec2(Vec2::Zero()); });
+    velocityFieldApplied_ = true;
+  }
 }
 
 void Solver::evaluateForces() {
@@ -158,6 +171,8 @@ void Solver::evaluateForces() {
   computePressure();
   copyToGhosts();
   lap(timings_.density);
+  computeSurfaceTension();
+  lap(timings_.surfaceStress);
   extrapolateWalls();
   lap(timings_.walls);
   computeAccelerations();
@@ -343,6 +358,18 @@ void Solver::copyToGhosts() {
   }
 }
 
+void Solver::computeSurfaceTension() {
+  if (!scene_.surfaceTension.on) return;
+  interfaceParticles_ = computeSurfaceStress(pairs_, scene_.surfaceTension.alpha, kernel_.h(), ps_);
+  const size_t base = ps_.ghostBegin();
+#pragma omp parallel for schedule(static)
+  for (size_t g = 0; g < ps_.nGhost; ++g) {
+    const GhostMap& map = ps_.ghosts[g];
+    ps_.Pi[base + g] = map.tensor(ps_.Pi[map.source]);
+    ps_.hasPi[base + g] = ps_.hasPi[map.source];
+  }
+}
+
 // Generalized wall boundary condition (Adami, Hu & Adams 2012), fixed walls (a_w = 0):
 //   p_w = (sum_f p_f W_wf + g . sum_f rho_f (r_w - r_f) W_wf) / sum_f W_wf,
 //   v_w = 2 v_wall - sum_f v_f W_wf / sum_f W_wf   (no-slip, used by the viscous term only).
@@ -374,23 +401,29 @@ void Solver::extrapolateWalls() {
 // Momentum equation (paper eq. 6) in the Hu-Adams inter-particle form, F = dW/dr:
 //   pressure:  -(1/m_i) sum_j (p_i/sigma_i^2 + p_j/sigma_j^2) F_ij e_ij
 //   viscosity: (1/m_i) sum_j 2 eta_i eta_j/(eta_i + eta_j) (1/sigma_i^2 + 1/sigma_j^2) F_ij v_ij/r_ij
+//   surface tension: (1/m_i) sum_j (Pi_i/sigma_i^2 + Pi_j/sigma_j^2) . e_ij F_ij  (eqs. 9-10)
 //   body force g.
 // A wall pair uses the wall's extrapolated p and, for no-slip, its mirrored velocity;
 // a free-slip wall pair has no viscous part. The harmonic-mean eta of a wall pair is the fluid's.
 void Solver::computeAccelerations() {
   const Vec2 g = scene_.gravity;
+  const bool surfaceTension = scene_.surfaceTension.on;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < ps_.nFluid; ++i) {
     const double invS2i = 1.0 / (ps_.sigma[i] * ps_.sigma[i]);
     const double pTermI = ps_.p[i] * invS2i;
     const double etaI = eta_[ps_.phase[i]];
     const Vec2 vi = ps_.v[i];
+    const bool piI = surfaceTension && ps_.hasPi[i];
+    const Sym2 piTermI = ps_.Pi[i] * invS2i;
     Vec2 force = Vec2::Zero();
     for (uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
       const int32_t j = pairs_.j[k];
       const double Fr = pairs_.Fr[k];
       const double invS2j = 1.0 / (ps_.sigma[j] * ps_.sigma[j]);
-      force -= (pTermI + ps_.p[j] * invS2j) * Fr * Vec2(pairs_.dx[k], pairs_.dy[k]);
+      const Vec2 dr(pairs_.dx[k], pairs_.dy[k]);
+      force -= (pTermI + ps_.p[j] * invS2j) * Fr * dr;
+      if (surfaceTension && (piI || ps_.hasPi[j])) force += Fr * ((piTermI + ps_.Pi[j] * invS2j) * dr);
       double etaIJ;
       if (ps_.phase[j] == kSolid) {
         if (!ps_.noSlip[j]) continue;
@@ -426,6 +459,15 @@ double Solver::chooseTimeStep() {
   if (gNorm > 0.0 && 0.25 * std::sqrt(h / gNorm) < limit) {
     limit = 0.25 * std::sqrt(h / gNorm);
     dtLimit_ = DtLimit::BodyForce;
+  }
+  if (scene_.surfaceTension.on) {
+    double rhoMin = std::numeric_limits<double>::infinity();
+    for (int ph : {kLiquid, kGas}) rhoMin = std::min(rhoMin, scene_.phases[ph].rho0);
+    const double capillary = 0.25 * std::sqrt(rhoMin * h * h * h / (2 * kPi * scene_.surfaceTension.alpha));
+    if (capillary < limit) {
+      limit = capillary;
+      dtLimit_ = DtLimit::Capillary;
+    }
   }
   if (scene_.fixedDt && *scene_.fixedDt <= limit) {
     dtLimit_ = DtLimit::Fixed;

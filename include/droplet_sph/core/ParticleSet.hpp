@@ -13,12 +13,21 @@
 
 namespace droplet_sph {
 
+// A symmetric 2x2 tensor (the surface stress Pi).
+struct Sym2 {
+  double xx = 0, xy = 0, yy = 0;
+  Vec2 operator*(const Vec2& v) const { return {xx * v.x() + xy * v.y(), xy * v.x() + yy * v.y()}; }
+  Sym2 operator*(double s) const { return {xx * s, xy * s, yy * s}; }
+  Sym2 operator+(const Sym2& o) const { return {xx + o.xx, xy + o.xy, yy + o.yy}; }
+};
+
 // Maps a source particle to its ghost: r' = (sx x + ox, sy y + oy), v' = (sx vx, sy vy).
 struct GhostMap {
   int32_t source = 0;
   double sx = 1, sy = 1, ox = 0, oy = 0;
   Vec2 position(const Vec2& r) const { return {sx * r.x() + ox, sy * r.y() + oy}; }
   Vec2 velocity(const Vec2& v) const { return {sx * v.x(), sy * v.y()}; }
+  Sym2 tensor(const Sym2& t) const { return {t.xx, sx * sy * t.xy, t.yy}; }
 };
 
 struct ParticleSet {
@@ -34,6 +43,9 @@ struct ParticleSet {
   std::vector<int32_t> phase;    // kLiquid, kGas, kSolid
   std::vector<int32_t> id;       // stable id of a fluid/wall particle (ghosts: source id)
   std::vector<uint8_t> noSlip;   // walls: 1 no-slip, 0 free-slip
+  std::vector<Vec2> gradC;       // colour gradient toward the other fluid phase (eq. 10)
+  std::vector<Sym2> Pi;          // surface stress tensor (eqs. 9-10); zero away from interfaces
+  std::vector<uint8_t> hasPi;    // 1 where Pi != 0
   std::vector<GhostMap> ghosts;  // [nGhost]
 
   size_t size() const { return r.size(); }

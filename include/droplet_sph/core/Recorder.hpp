@@ -4,6 +4,7 @@
 #include <chrono>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "droplet_sph/core/Diagnostics.hpp"
 #include "droplet_sph/core/H5Output.hpp"
@@ -37,6 +38,8 @@ private:
   double lastRowTime_ = -1.0, lastFrameTime_ = -1.0;
   double rowInterval_, frameInterval_;
   bool writeFrames_;
+  bool hasDrop_, surfaceTension_;
+  std::vector<Diagnostics> history_;  // every timeseries row, for the end-of-run metrics
   bool haveInitial_ = false;
   Diagnostics initial_;
   std::chrono::steady_clock::time_point start_;

@@ -45,6 +45,23 @@ struct Body {
   }
 };
 
+// Liquid-gas surface tension (paper eqs. 9-10); off when the scene has no
+// surface_tension section.
+struct SurfaceTensionProps {
+  bool on = false;
+  double alpha = 0.0;  // alpha^lg
+};
+
+// A velocity field given to the liquid at a time (gas set to rest): the divergence-free
+// mode-2 field of paper eq. 14 (with the sign of V_y fixed, see method.md 5, case rod).
+struct VelocityField {
+  bool on = false;
+  double V0 = 0.0, r0 = 0.0;
+  Vec2 center = Vec2::Zero();
+  double atTime = 0.0;
+  Vec2 operator()(const Vec2& p) const;
+};
+
 struct Scene {
   std::string name;
   std::string text;  // the YAML after --set overrides (stored with the output)
@@ -61,6 +78,8 @@ struct Scene {
   int fillPhase = -1;                // -1: no fill
   std::vector<Body> bodies;
   Vec2 gravity = Vec2::Zero();
+  SurfaceTensionProps surfaceTension;
+  VelocityField velocityField;
 
   std::optional<double> fixedDt;  // empty: adaptive
   double endTime = 1.0;
@@ -71,6 +90,12 @@ struct Scene {
   double h() const { return hOverDx * dx; }
   double width() const { return xmax - xmin; }
   double height() const { return ymax - ymin; }
+  // The first liquid circle: the drop the diagnostics refer to (nullptr if none).
+  const Body* drop() const {
+    for (const Body& b : bodies)
+      if (b.phase == kLiquid && b.shape == Body::Shape::Circle) return &b;
+    return nullptr;
+  }
   bool isWall(int side) const {
     return boundary[side] == BoundaryType::NoSlip || boundary[side] == BoundaryType::FreeSlip;
   }

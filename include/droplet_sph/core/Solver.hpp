@@ -18,13 +18,16 @@ struct BlowUpError : std::runtime_error {
 };
 
 // Which limit set the current time step (method.md 1, adaptive step).
-enum class DtLimit { Fixed, Acoustic, Viscous, BodyForce };
+enum class DtLimit { Fixed, Acoustic, Viscous, BodyForce, Capillary };
 const char* dtLimitName(DtLimit l);
 
 // Wall-clock seconds spent in each part of the step, summed over the run.
 struct StepTimings {
-  double integrate = 0, ghosts = 0, neighbours = 0, density = 0, walls = 0, forces = 0, dt = 0;
-  double total() const { return integrate + ghosts + neighbours + density + walls + forces + dt; }
+  double integrate = 0, ghosts = 0, neighbours = 0, density = 0, surfaceStress = 0, walls = 0,
+         forces = 0, dt = 0;
+  double total() const {
+    return integrate + ghosts + neighbours + density + surfaceStress + walls + forces + dt;
+  }
 };
 
 class Solver {
@@ -56,6 +59,8 @@ public:
   // Fluid particles that lie beyond a wall surface (should stay 0).
   size_t wallPenetrations() const;
   const StepTimings& timings() const { return timings_; }
+  // Fluid particles that carry a surface stress this step (0 without surface tension).
+  size_t interfaceParticles() const { return interfaceParticles_; }
 
 private:
   // -- set-up
@@ -71,6 +76,7 @@ private:
   void computeNumberDensity(); // sigma_i = sum_j W_ij, rho = m sigma (discrete eq. 5)
   void computePressure();      // Tait EOS, paper eq. 7 (with the "-1", see method.md)
   void copyToGhosts();         // sigma, rho, p of each ghost from its source
+  void computeSurfaceTension(); // colour gradient + stress tensor, paper eqs. 9-10
   void extrapolateWalls();     // Adami et al. 2012 wall pressure and velocity
   void computeAccelerations(); // momentum, paper eq. 6: pressure + viscous + body force
   double chooseTimeStep();     // fixed, capped by the adaptive limits
@@ -92,6 +98,8 @@ private:
   int wallLayers_ = 0;
   Vec2 gridLo_, gridHi_;
   StepTimings timings_;
+  size_t interfaceParticles_ = 0;
+  bool velocityFieldApplied_ = false;
 };
 
 }  // namespace droplet_sph

@@ -1,0 +1,42 @@
+// End-of-run case metrics from the diagnostics history (method.md 5), and the theory
+// they are compared with.
+#pragma once
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "droplet_sph/core/Diagnostics.hpp"
+#include "droplet_sph/core/Scene.hpp"
+
+namespace droplet_sph {
+
+// Damped oscillation read off a signal: extrema found as the largest/smallest sample
+// within +-`window` (a time, e.g. 0.15 of the expected period, so that particle noise
+// cannot make a second extremum in one half period), refined by a parabola through the
+// three samples around it; only extrema whose distance from the final (rest) value
+// exceeds `minFraction` of the first one's count, so the decayed tail's noise is ignored.
+struct Oscillation {
+  int extrema = 0;         // used extrema (alternating max/min)
+  double period = 0.0;     // 2 x mean spacing of successive extrema
+  double amplitude = 0.0;  // first extremum minus the value before the start
+  double halfRange = 0.0;  // (first max - first min) / 2
+  double dampingRate = 0.0;  // from the decay of successive extremum heights, 1/time
+};
+Oscillation analyseOscillation(const std::vector<double>& t, const std::vector<double>& x,
+                               double tStart, double window, double minFraction = 0.05);
+
+// Mode-n oscillation of a 2D (cylindrical) drop of radius R, inner/outer densities and
+// viscosities. Inviscid: omega0^2 = n (n^2 - 1) alpha / ((rho_in + rho_out) R^3).
+double dropModeOmega0(int n, double alpha, double rhoIn, double rhoOut, double R);
+// Amplitude damping rate of that mode from the viscous dissipation of the irrotational
+// flow inside (phi ~ r^n) and outside (phi ~ r^-n), for weak damping:
+//   gamma = 2 n ((n - 1) mu_in + (n + 1) mu_out) / ((rho_in + rho_out) R^2).
+double dropModeDamping(int n, double muIn, double muOut, double rhoIn, double rhoOut, double R);
+// Period of the damped oscillator, 2 pi / sqrt(omega0^2 - gamma^2) (infinite if overdamped).
+double dampedPeriod(double omega0, double gamma);
+
+// Metrics for summary.json ("name", value); exact references as "name_exact".
+std::vector<std::pair<std::string, double>> caseMetrics(const Scene& scene,
+                                                        const std::vector<Diagnostics>& history);
+
+}  // namespace droplet_sph

@@ -1,0 +1,126 @@
+#include "droplet_sph/core/Analysis.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace droplet_sph {
+
+Oscillation analyseOscillation(const std::vector<double>& t, const std::vector<double>& x,
+                               double tStart, double window, double minFraction) {
+  Oscillation o;
+  const int n = static_cast<int>(t.size());
+  int first = 0;
+  while (first < n && t[first] < tStart) ++first;
+  if (n - first < 5) return o;
+  const double before = first > 0 ? x[first - 1] : x[first];
+  const double rest = x[n - 1];
+  struct Extremum {
+    double t, x;
+    bool max;
+  };
+  std::vector<Extremum> ext;
+  for (int i = first + 1; i < n - 1; ++i) {
+    if (t[i] - window < t[first] || t[i] + window > t[n - 1]) continue;
+    bool isMax = true, isMin = true;
+    for (int k = first; k < n; ++k) {
+      if (k == i || std::abs(t[k] - t[i]) > window) continue;
+      isMax = isMax && x[i] > x[k];
+      isMin = isMin && x[i] < x[k];
+    }
+    if (!isMax && !isMin) continue;
+    if (!ext.empty() && ext.back().max == isMax) continue;  // keep them alternating
+    // Parabola through (i-1, i, i+1).
+    const double a = x[i - 1], b = x[i], c = x[i + 1];
+    const double denom = a - 2 * b + c;
+    const double shift = denom != 0 ? 0.5 * (a - c) / denom : 0.0;
+    const double dt = 0.5 * (t[i + 1] - t[i - 1]);
+    ext.push_back({t[i] + shift * dt, b - 0.25 * (a - c) * shift, isMax});
+  }
+  if (ext.empty()) return o;
+  const double firstHeight = std::abs(ext[0].x - rest);
+  std::vector<Extremum> used;
+  for (const Extremum& e : ext) {
+    if (std::abs(e.x - rest) < minFraction * firstHeight) break;
+    used.push_back(e);
+  }
+  o.extrema = static_cast<int>(used.size());
+  o.amplitude = used.empty() ? 0.0 : used[0].x - before;
+  if (used.size() >= 2) {
+    o.period = 2.0 * (used.back().t - used.front().t) / (used.size() - 1);
+    o.halfRange = 0.5 * std::abs(used[0].x - used[1].x);
+    // Successive extremum heights about the rest value decay like exp(-gamma t).
+    double sum = 0.0;
+    for (size_t k = 1; k < used.size(); ++k)
+      sum += std::log(std::abs(used[k - 1].x - rest) / std::abs(used[k].x - rest)) / (used[k].t - used[k - 1].t);
+    o.dampingRate = sum / (used.size() - 1);
+  }
+  return o;
+}
+
+double dropModeOmega0(int n, double alpha, double rhoIn, double rhoOut, double R) {
+  return std::sqrt(n * (n * n - 1.0) * alpha / ((rhoIn + rhoOut) * R * R * R));
+}
+
+double dropModeDamping(int n, double muIn, double muOut, double rhoIn, double rhoOut, double R) {
+  return 2.0 * n * ((n - 1) * muIn + (n + 1) * muOut) / ((rhoIn + rhoOut) * R * R);
+}
+
+double dampedPeriod(double omega0, double gamma) {
+  if (gamma >= omega0) return std::numeric_limits<double>::infinity();
+  return 2 * kPi / std::sqrt(omega0 * omega0 - gamma * gamma);
+}
+
+std::vector<std::pair<std::string, double>> caseMetrics(const Scene& scene,
+                                                        const std::vector<Diagnostics>& history) {
+  std::vector<std::pair<std::string, double>> m;
+  const Body* drop = scene.drop();
+  if (history.empty() || !drop || !scene.surfaceTension.on) return m;
+  const double alpha = scene.surfaceTension.alpha, R = drop->radius;
+  const PhaseProps &in = scene.phases[kLiquid], &out = scene.phases[kGas];
+
+  // Static drop: jump and spurious currents averaged over the last 20% of the run.
+  const double tEnd = history.back().time, tFrom = 0.8 * tEnd;
+  double jump = 0, ca = 0, caLiquid = 0, interface = 0;
+  int count = 0;
+  for (const Diagnostics& d : history) {
+    if (d.time < tFrom || !std::isfinite(d.pressureJump)) continue;
+    jump += d.pressureJump, ca += d.capillaryNumber, caLiquid += d.capillaryNumberLiquid;
+    interface += d.interfaceParticles;
+    ++count;
+  }
+  if (count > 0 && !scene.velocityField.on) {
+    m.push_back({"pressure_jump", jump / count});
+    m.push_back({"pressure_jump_exact", alpha / R});
+    m.push_back({"spurious_capillary_number", ca / count});
+    m.push_back({"spurious_capillary_number_liquid", caLiquid / count});
+    m.push_back({"interface_particles", interface / count});
+  }
+
+  if (scene.velocityField.on) {
+    std::vector<double> t, xc, ax;
+    for (const Diagnostics& d : history) {
+      t.push_back(d.time);
+      xc.push_back(d.liquidCentreOfMass.x());
+      ax.push_back(d.semiAxisX);
+    }
+    const double w0 = dropModeOmega0(2, alpha, in.rho0, out.rho0, R);
+    const double gamma = dropModeDamping(2, in.mu, out.mu, in.rho0, out.rho0, R);
+    const double window = 0.15 * 2 * kPi / w0;
+    const Oscillation com = analyseOscillation(t, xc, scene.velocityField.atTime, window);
+    const Oscillation axis = analyseOscillation(t, ax, scene.velocityField.atTime, window);
+    m.push_back({"period", com.period});
+    m.push_back({"period_exact", 2 * kPi / w0});  // inviscid mode 2
+    m.push_back({"period_viscous_theory", dampedPeriod(w0, gamma)});
+    m.push_back({"period_semi_axis", axis.period});
+    m.push_back({"oscillation_extrema", com.extrema});
+    m.push_back({"amplitude", com.amplitude});
+    m.push_back({"amplitude_half_range", com.halfRange});
+    m.push_back({"amplitude_semi_axis", axis.amplitude});
+    m.push_back({"damping_rate", com.dampingRate});
+    m.push_back({"damping_rate_theory", gamma});
+  }
+  return m;
+}
+
+}  // namespace droplet_sph

@@ -1,0 +1,121 @@
+// Surface tension (Hu-Adams stress tensor, paper eqs. 9-10) on the static drop (Laplace),
+// a flat interface, the oscillating drop (paper 4.1) and momentum conservation.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "TestUtil.hpp"
+
+using namespace droplet_sph;
+
+namespace {
+
+Scene scene(const std::string& file, const Overrides& o = {}) {
+  return loadSceneFile(test::sourcePath("config/scenes/" + file), o);
+}
+
+TEST(SurfaceTension, LaplaceJumpDensityRatio1) {
+  Solver* s = nullptr;
+  auto m = test::runCaseMetrics(scene("laplace.yaml", {{"time.end", "1.5"}}), &s);
+  const double err = m["pressure_jump"] / m["pressure_jump_exact"] - 1;
+  std::cout << "laplace ratio 1 dx 1/40: jump " << m["pressure_jump"] << " (error " << err
+            << "), spurious Ca " << m["spurious_capillary_number"] << ", interface particles "
+            << m["interface_particles"] << " of " << s->particles().nFluid << "\n";
+  EXPECT_DOUBLE_EQ(m["pressure_jump_exact"], 4.0);
+  EXPECT_LT(std::abs(err), 0.05);                     // issue 3: within 5% at ratio 1
+  EXPECT_LT(m["spurious_capillary_number"], 1e-3);    // issue 3: below 1e-3 after settling
+  EXPECT_LT(m["interface_particles"], 0.3 * s->particles().nFluid);  // the rest skip the work
+}
+
+TEST(SurfaceTension, LaplaceJumpDensityRatio1000) {
+  auto m = test::runCaseMetrics(scene("laplace1000.yaml", {{"time.end", "0.7"}}));
+  const double err = m["pressure_jump"] / m["pressure_jump_exact"] - 1;
+  std::cout << "laplace ratio 1000 dx 1/40: jump " << m["pressure_jump"] << " (error " << err
+            << "), spurious Ca (all) " << m["spurious_capillary_number"] << ", (liquid) "
+            << m["spurious_capillary_number_liquid"] << "\n";
+  EXPECT_LT(std::abs(err), 0.10);  // issue 3: within 10% at ratio 1000
+}
+
+TEST(SurfaceTension, LaplaceErrorDecreasesWhenDxIsHalved) {
+  auto coarse = test::runCaseMetrics(scene("laplace.yaml", {{"resolution.dx", "1/20"}, {"time.end", "1.5"}}));
+  auto fine = test::runCaseMetrics(scene("laplace.yaml", {{"resolution.dx", "1/40"}, {"time.end", "1.5"}}));
+  const double eCoarse = std::abs(coarse["pressure_jump"] / 4.0 - 1), eFine = std::abs(fine["pressure_jump"] / 4.0 - 1);
+  std::cout << "laplace error dx 1/20: " << eCoarse << ", dx 1/40: " << eFine << "\n";
+  EXPECT_LT(eFine, 0.5 * eCoarse);  // at least first order
+}
+
+TEST(SurfaceTension, FlatInterfaceFeelsNoForce) {
+  // A liquid layer under gas, periodic in x, walls top and bottom, no gravity. The normal
+  // stress dip at the interface (Pi_yy = -alpha |gradC| / 2) makes an acoustic transient as
+  // the pressure adjusts to it; then the flat interface must stay at rest with equal
+  // pressure on both sides. A spurious tangential or net normal force would keep a flow going.
+  const std::string yaml = R"(
+name: flat_interface
+domain: {xmin: 0, xmax: 0.5, ymin: 0, ymax: 0.5}
+resolution: {dx: 0.5/25, h_over_dx: 1.3}
+boundaries: {left: periodic, right: periodic, bottom: no_slip, top: no_slip}
+phases:
+  liquid: {rho0: 1, mu: 0.1, c0: 20, background: 100}
+  gas: {rho0: 1, mu: 0.1, gamma: 1.4, c0: 20, background: 100}
+fill: gas
+bodies: [{shape: box, phase: liquid, min: [0, 0], max: [0.5, 0.25]}]
+surface_tension: {alpha: 1}
+time: {dt: adaptive, end: 3}
+)";
+  Solver s(loadSceneText(yaml));
+  ASSERT_GT(s.interfaceParticles(), 0u);  // the interface carries stress: not vacuous
+  auto state = [&] {
+    const ParticleSet& ps = s.particles();
+    double vmax = 0, pl = 0, pg = 0, nl = 0, ng = 0;
+    for (size_t i = 0; i < ps.nFluid; ++i) {
+      vmax = std::max(vmax, ps.v[i].norm());
+      if (ps.r[i].y() > 0.05 && ps.r[i].y() < 0.15) pl += ps.p[i], nl += 1;
+      if (ps.r[i].y() > 0.35 && ps.r[i].y() < 0.45) pg += ps.p[i], ng += 1;
+    }
+    return std::pair<double, double>{vmax, pl / nl - pg / ng};
+  };
+  test::runTo(s, 0.5);
+  const auto early = state();
+  test::runTo(s, 3.0);
+  const auto late = state();
+  std::cout << "flat interface: max |v| " << early.first << " at t = 0.5, " << late.first
+            << " at t = 3; p_liquid - p_gas " << late.second << "\n";
+  // Measured: 2.2e-3 -> 9.3e-6 and dp 2.0e-3. Bounds: the transient has decayed by more than
+  // 100x, |v| < 1e-4 (5e-5 of the capillary velocity sqrt(alpha/(rho L)) = 2), and the
+  // pressure difference is < 0.005, 0.1% of a drop's Laplace jump alpha/R = 4 at this size.
+  EXPECT_LT(late.first, 0.01 * early.first);
+  EXPECT_LT(late.first, 1e-4);
+  EXPECT_LT(std::abs(late.second), 5e-3);
+}
+
+TEST(SurfaceTension, OscillatingRodPeriod) {
+  auto m = test::runCaseMetrics(scene("rod.yaml", {{"time.end", "1.0"}}));
+  std::cout << "rod 30x30: period " << m["period"] << " (semi-axis " << m["period_semi_axis"]
+            << "), viscous theory " << m["period_viscous_theory"] << ", inviscid " << m["period_exact"]
+            << ", paper 0.37; amplitude (centre of mass x) " << m["amplitude"] << ", semi-axis "
+            << m["amplitude_semi_axis"] << "; damping " << m["damping_rate"] << " (theory "
+            << m["damping_rate_theory"] << ")\n";
+  EXPECT_NEAR(m["period_exact"], 0.2945, 1e-4);  // 2 pi / sqrt(6 alpha / (2 R^3))
+  ASSERT_GE(m["oscillation_extrema"], 3);         // a full period was seen
+  // Issue 3: within 10% of the viscous-corrected mode-2 period (Analysis.hpp documents it).
+  EXPECT_LT(std::abs(m["period"] / m["period_viscous_theory"] - 1), 0.10);
+  EXPECT_GT(m["amplitude"], 0.004);  // the drop was really set oscillating (paper: 0.012)
+}
+
+TEST(SurfaceTension, MomentumConservedToRoundOff) {
+  Scene sc = scene("laplace.yaml", {{"resolution.dx", "1/24"}});
+  Solver s(sc);
+  std::mt19937 rng(5);
+  std::normal_distribution<double> n(0.0, 0.3);
+  s.setVelocity([&](const Vec2&, int) { return Vec2(n(rng), n(rng)); });
+  const ParticleSet& ps = s.particles();
+  double scale = 0;
+  for (size_t i = 0; i < ps.nFluid; ++i) scale += ps.m[i] * ps.v[i].norm();
+  const Vec2 p0 = measure(s).momentum;
+  for (int k = 0; k < 300; ++k) s.step();
+  EXPECT_GT(s.interfaceParticles(), 0u);
+  EXPECT_LT((measure(s).momentum - p0).norm(), 1e-12 * scale);  // pair terms antisymmetric
+}
+
+}  // namespace
