@@ -55,23 +55,28 @@ target_link_libraries(droplet_sph_run droplet_sph_core)
 if(DROPLET_SPH_BUILD_TESTS)
   enable_testing()
   find_package(GTest REQUIRED)
-  file(GLOB CORE_TESTS CONFIGURE_DEPENDS test/core/*.cpp)
-  add_executable(core_tests ${CORE_TESTS})
-  target_link_libraries(core_tests droplet_sph_core GTest::gtest GTest::gtest_main)
-  target_compile_definitions(core_tests PRIVATE
-    DROPLET_SPH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   include(GoogleTest)
-  gtest_discover_tests(core_tests DISCOVERY_TIMEOUT 60
+  # unit.*: fast checks of each piece; validation.*: the physics cases against exact
+  # references (method.md 5), seconds to minutes each.
+  foreach(suite core validation)
+    file(GLOB SUITE_SOURCES CONFIGURE_DEPENDS test/${suite}/*.cpp)
+    add_executable(${suite}_tests ${SUITE_SOURCES})
+    target_link_libraries(${suite}_tests droplet_sph_core GTest::gtest GTest::gtest_main)
+    target_compile_definitions(${suite}_tests PRIVATE DROPLET_SPH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  endforeach()
+  gtest_discover_tests(core_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
+  gtest_discover_tests(validation_tests TEST_PREFIX "validation." DISCOVERY_TIMEOUT 60
+    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 600)
   # The CLI end to end: default scene (short), and a bad scene must fail cleanly.
-  add_test(NAME cli_default_scene_short
+  add_test(NAME unit.cli_default_scene_short
     COMMAND droplet_sph_run ${CMAKE_CURRENT_SOURCE_DIR}/config/scenes/default.yaml
             --out ${CMAKE_CURRENT_BINARY_DIR}/cli_test_out --end-time 0.02)
-  add_test(NAME cli_rejects_bad_key
+  add_test(NAME unit.cli_rejects_bad_key
     COMMAND droplet_sph_run ${CMAKE_CURRENT_SOURCE_DIR}/config/scenes/default.yaml
             --out ${CMAKE_CURRENT_BINARY_DIR}/cli_test_bad --set resolution.dx=-1)
-  set_tests_properties(cli_rejects_bad_key PROPERTIES WILL_FAIL TRUE)
-  add_test(NAME cli_blowup_exits_3_and_keeps_output
+  set_tests_properties(unit.cli_rejects_bad_key PROPERTIES WILL_FAIL TRUE)
+  add_test(NAME unit.cli_blowup_exits_3_and_keeps_output
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/check_blowup.sh $<TARGET_FILE:droplet_sph_run>
             ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/blowup.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_test_blowup)
 endif()

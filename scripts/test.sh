@@ -2,7 +2,7 @@
 # Installs what is needed, builds, and runs every test; exits nonzero if any fails.
 #  1. the full package (core + CLI + ROS layer) in build/, all tests with ctest;
 #  2. the core alone (DROPLET_SPH_WITH_ROS=OFF) in build-core/, to prove the numerics
-#     build and pass without ROS.
+#     build and pass without ROS (the unit tests; the slow validation cases run once, in 1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -14,5 +14,5 @@ bash scripts/build.sh
 (cd build && ctest --output-on-failure -j 1)
 
 BUILD_DIR=build-core CMAKE_ARGS="-DDROPLET_SPH_WITH_ROS=OFF -DDROPLET_SPH_BUILD_BENCH=OFF" bash scripts/build.sh
-(cd build-core && ctest --output-on-failure -j 1)
+(cd build-core && ctest --output-on-failure -j 1 -R '^unit\.')
 echo "test: all tests passed"

@@ -71,6 +71,74 @@ double dampedPeriod(double omega0, double gamma) {
   return 2 * kPi / std::sqrt(omega0 * omega0 - gamma * gamma);
 }
 
+Cap exactCap(double area, double theta) {
+  const double R = std::sqrt(area / (theta - std::sin(theta) * std::cos(theta)));
+  return {R, R * std::sin(theta), R * (1 - std::cos(theta))};
+}
+
+double targetContactAngle(const Scene& scene) {
+  switch (scene.wetting.model) {
+    case WettingProps::Model::Corrected: return scene.wetting.thetaDeg * kPi / 180.0;
+    case WettingProps::Model::ThreePhase: return scene.wetting.youngAngle(scene.surfaceTension.alpha);
+    case WettingProps::Model::None: break;
+  }
+  return std::numeric_limits<double>::quiet_NaN();
+}
+
+namespace {
+// Mean of a diagnostic over the rows from time `from` on (finite values only).
+template <class Get>
+double meanFrom(const std::vector<Diagnostics>& h, double from, Get get) {
+  double sum = 0;
+  int n = 0;
+  for (const Diagnostics& d : h)
+    if (d.time >= from && std::isfinite(get(d))) sum += get(d), ++n;
+  return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
+}
+
+// Wetting metrics of a drop on a wall, averaged over the last 20% of the run, against
+// the exact cap of the same (mirrored) area at the target angle.
+void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history,
+                    std::vector<std::pair<std::string, double>>& m) {
+  const double from = 0.8 * history.back().time;
+  const double theta = targetContactAngle(scene);
+  const Body& drop = *scene.drop();
+  // The liquid in the domain is a half (quarter) drop when symmetry planes cut the body.
+  double mirror = 1.0;
+  for (int side = 0; side < 4; ++side) {
+    if (scene.boundary[side] != BoundaryType::Symmetry) continue;
+    const double plane = side == kLeft ? scene.xmin : side == kRight ? scene.xmax : side == kBottom ? scene.ymin : scene.ymax;
+    const double c = side == kLeft || side == kRight ? drop.center.x() : drop.center.y();
+    if (std::abs(c - plane) < drop.radius) mirror *= 2.0;
+  }
+  const double area = mirror * history.front().liquidArea;
+  const Cap cap = exactCap(area, theta);
+  const double deg = 180.0 / kPi;
+  m.push_back({"contact_angle_fit_deg", meanFrom(history, from, [](const Diagnostics& d) { return d.contactAngleFitDeg; })});
+  m.push_back({"contact_angle_local_deg", meanFrom(history, from, [](const Diagnostics& d) { return d.contactAngleLocalDeg; })});
+  m.push_back({"contact_angle_exact", theta * deg});
+  m.push_back({"spread_factor", meanFrom(history, from, [](const Diagnostics& d) { return d.spreadFactor; })});
+  m.push_back({"spread_factor_exact", 2 * cap.halfWidth / (2 * drop.radius)});
+  m.push_back({"drop_height", meanFrom(history, from, [](const Diagnostics& d) { return d.dropHeight; })});
+  m.push_back({"drop_height_exact", cap.height});
+  m.push_back({"fit_radius", meanFrom(history, from, [](const Diagnostics& d) { return d.fitRadius; })});
+  m.push_back({"fit_radius_exact", cap.radius});
+  m.push_back({"pressure_jump", meanFrom(history, from, [](const Diagnostics& d) { return d.pressureJump; })});
+  m.push_back({"pressure_jump_exact", scene.surfaceTension.alpha / cap.radius});
+  m.push_back({"normal_deviation_deg", meanFrom(history, from, [](const Diagnostics& d) { return d.maxNormalDeviationDeg; })});
+  double shear = 0.0;
+  for (int b = 0; b < kWallShearBins; ++b)
+    shear = std::max(shear, std::abs(meanFrom(history, from, [b](const Diagnostics& d) {
+                      return d.wallShear.empty() ? std::numeric_limits<double>::quiet_NaN() : d.wallShear[b];
+                    })));
+  m.push_back({"max_wall_shear", shear});
+  double peak = 0.0;  // largest binned shear at any output time
+  for (const Diagnostics& d : history)
+    for (double v : d.wallShear) peak = std::max(peak, std::abs(v));
+  m.push_back({"peak_wall_shear", peak});
+}
+}  // namespace
+
 std::vector<std::pair<std::string, double>> caseMetrics(const Scene& scene,
                                                         const std::vector<Diagnostics>& history) {
   std::vector<std::pair<std::string, double>> m;
@@ -88,6 +156,10 @@ std::vector<std::pair<std::string, double>> caseMetrics(const Scene& scene,
     jump += d.pressureJump, ca += d.capillaryNumber, caLiquid += d.capillaryNumberLiquid;
     interface += d.interfaceParticles;
     ++count;
+  }
+  if (scene.wetting.model != WettingProps::Model::None) {
+    wettingMetrics(scene, history, m);
+    return m;
   }
   if (count > 0 && !scene.velocityField.on) {
     m.push_back({"pressure_jump", jump / count});

@@ -1,9 +1,184 @@
 #include "droplet_sph/core/Diagnostics.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 
+#include "droplet_sph/core/Wetting.hpp"
+
 namespace droplet_sph {
+
+namespace {
+
+constexpr double kDeg = 180.0 / kPi;
+
+// Algebraic (Kasa) circle fit: least squares of x^2 + y^2 + D x + E y + F = 0.
+bool fitCircle(const std::vector<Vec2>& pts, Vec2& centre, double& radius) {
+  if (pts.size() < 5) return false;
+  Eigen::MatrixXd A(pts.size(), 3);
+  Eigen::VectorXd b(pts.size());
+  for (size_t k = 0; k < pts.size(); ++k) {
+    A.row(k) << pts[k].x(), pts[k].y(), 1.0;
+    b(k) = -pts[k].squaredNorm();
+  }
+  const Eigen::Vector3d c = A.colPivHouseholderQr().solve(b);
+  centre = Vec2(-0.5 * c(0), -0.5 * c(1));
+  const double r2 = centre.squaredNorm() - c(2);
+  if (!(r2 > 0)) return false;
+  radius = std::sqrt(r2);
+  return true;
+}
+
+// Direction of the total-least-squares line through the points (principal axis).
+Vec2 lineDirection(const std::vector<Vec2>& pts) {
+  Vec2 mean = Vec2::Zero();
+  for (const Vec2& p : pts) mean += p;
+  mean /= double(pts.size());
+  Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
+  for (const Vec2& p : pts) cov += (p - mean) * (p - mean).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> es(cov);
+  return es.eigenvectors().col(1);
+}
+
+// The contact-angle, spread, shear and normal diagnostics of method.md 4.
+void measureWetting(const Solver& solver, Diagnostics& d) {
+  const Scene& scene = solver.scene();
+  const ParticleSet& ps = solver.particles();
+  const Body* drop = scene.drop();
+  const std::vector<WallSide> walls = wallSides(scene);
+  if (!drop || walls.empty() || !scene.phases[kGas].present) return;
+  const double dx = scene.dx, band = 1.5 * solver.kernel().support();
+
+  // The wetted wall: most liquid in the first fluid layer.
+  int best = -1;
+  size_t bestCount = 0;
+  for (size_t k = 0; k < walls.size(); ++k) {
+    size_t n = 0;
+    for (size_t i = 0; i < ps.nFluid; ++i)
+      n += ps.phase[i] == kLiquid && walls[k].height(ps.r[i]) < dx;
+    if (n > bestCount) bestCount = n, best = static_cast<int>(k);
+  }
+  if (best < 0) return;
+  const WallSide& w = walls[best];
+  d.wettedWall = best;
+  std::vector<ContactLine> lines;
+  for (const ContactLine& cl : findContactLines(ps, walls, dx))
+    if (cl.wall == best) lines.push_back(cl);
+  if (lines.empty()) return;
+  // Along-wall extent of the domain, to tell real lines from mirrored ones.
+  const bool alongX = w.side == kBottom || w.side == kTop;
+  const double sLo = alongX ? scene.xmin : scene.ymin, sHi = alongX ? scene.xmax : scene.ymax;
+
+  // Interface points: midpoints of nearest liquid-gas neighbour pairs (the C = 0.5 crossing),
+  // mirrored across symmetry planes so a half drop gives its whole arc.
+  const PairList& pl = solver.pairs();
+  std::vector<Vec2> pts;
+  for (size_t i = 0; i < ps.nFluid; ++i) {
+    if (ps.phase[i] != kLiquid) continue;
+    for (uint32_t k = pl.start[i]; k < pl.start[i + 1]; ++k) {
+      const int32_t j = pl.j[k];
+      if (ps.phase[j] != kGas || pl.dx[k] * pl.dx[k] + pl.dy[k] * pl.dy[k] > 2.25 * dx * dx) continue;
+      pts.push_back(ps.r[i] - 0.5 * Vec2(pl.dx[k], pl.dy[k]));
+    }
+  }
+  const size_t nReal = pts.size();
+  for (int side = 0; side < 4; ++side) {
+    if (scene.boundary[side] != BoundaryType::Symmetry) continue;
+    const double plane = side == kLeft ? scene.xmin : side == kRight ? scene.xmax : side == kBottom ? scene.ymin : scene.ymax;
+    const size_t n = pts.size();
+    for (size_t k = 0; k < n; ++k) {
+      Vec2 q = pts[k];
+      (side == kLeft || side == kRight ? q.x() : q.y()) = 2 * plane - (side == kLeft || side == kRight ? q.x() : q.y());
+      pts.push_back(q);
+    }
+  }
+
+  // (a) circle fit above the wall band.
+  std::vector<Vec2> arc;
+  double top = 0.0;
+  for (const Vec2& q : pts) {
+    top = std::max(top, w.height(q));
+    if (w.height(q) > band) arc.push_back(q);
+  }
+  d.dropHeight = top;
+  Vec2 c;
+  double R;
+  if (fitCircle(arc, c, R)) {
+    d.fitCentre = c;
+    d.fitRadius = R;
+    const double yc = w.height(c);
+    d.contactAngleFitDeg = std::acos(std::clamp(-yc / R, -1.0, 1.0)) * kDeg;
+    // Normal deviation: computed liquid normals vs the fitted circle's, above the band.
+    double worst = 0.0;
+    for (size_t i = 0; i < ps.nFluid; ++i) {
+      if (ps.phase[i] != kLiquid || !ps.hasPi[i] || w.height(ps.r[i]) < band) continue;
+      const double g = ps.gradC[i].norm();
+      if (g == 0.0) continue;
+      const Vec2 exact = (ps.r[i] - c).normalized();
+      worst = std::max(worst, std::acos(std::clamp(exact.dot(ps.gradC[i] / g), -1.0, 1.0)) * kDeg);
+    }
+    d.maxNormalDeviationDeg = worst;
+  }
+
+  // (b) local line fit at each real contact line, from the interface points near it.
+  double sumLocal = 0.0;
+  int nLocal = 0;
+  const double fitRadius = 6.0 * dx;
+  for (const ContactLine& cl : lines) {
+    if (cl.s < sLo || cl.s > sHi) continue;  // a mirrored image
+    std::vector<Vec2> near;
+    for (size_t k = 0; k < nReal; ++k)
+      if ((pts[k] - cl.point).norm() < fitRadius && w.height(pts[k]) > 0) near.push_back(pts[k]);
+    ++d.contactLines;
+    if (near.size() < 3) continue;
+    Vec2 dir = lineDirection(near);
+    if (dir.dot(w.normal) < 0) dir = -dir;
+    const double theta = std::acos(std::clamp(dir.dot(-cl.towardGas), -1.0, 1.0)) * kDeg;
+    (cl.towardGas.dot(w.tangent) > 0 ? d.contactAngleRightDeg : d.contactAngleLeftDeg) = theta;
+    sumLocal += theta, ++nLocal;
+  }
+  if (nLocal > 0) d.contactAngleLocalDeg = sumLocal / nLocal;
+
+  // Spread: the extent of the contact lines along the wall; a single line whose liquid
+  // side ends at a symmetry plane is a half drop, mirrored there.
+  double sMin = lines[0].s, sMax = lines[0].s;
+  for (const ContactLine& cl : lines) sMin = std::min(sMin, cl.s), sMax = std::max(sMax, cl.s);
+  if (lines.size() == 1) {
+    const bool liquidLow = lines[0].towardGas.dot(w.tangent) > 0;
+    const int endSide = alongX ? (liquidLow ? kLeft : kRight) : (liquidLow ? kBottom : kTop);
+    if (scene.boundary[endSide] == BoundaryType::Symmetry) {
+      const double plane = liquidLow ? sLo : sHi;
+      sMin = std::min(lines[0].s, 2 * plane - lines[0].s);
+      sMax = std::max(lines[0].s, 2 * plane - lines[0].s);
+    }
+  }
+  if (sMax > sMin) {
+    d.spreadRadius = 0.5 * (sMax - sMin);
+    d.spreadFactor = (sMax - sMin) / (2 * drop->radius);
+  }
+
+  // Wall shear du/dn in the first fluid layer (no-slip wall at rest: u_t / height), binned
+  // by the distance from the drop centre to the domain side on that side.
+  const double sc = sMax > sMin ? 0.5 * (sMin + sMax) : w.s(drop->center);
+  std::vector<double> sum(kWallShearBins, 0.0), count(kWallShearBins, 0.0);
+  for (size_t i = 0; i < ps.nFluid; ++i) {
+    const double h = w.height(ps.r[i]);
+    if (h <= 0 || h >= dx) continue;
+    const double s = w.s(ps.r[i]);
+    const double end = s >= sc ? sHi : sLo;
+    if (end == sc) continue;
+    const double f = (s - sc) / (end - sc);
+    const int bin = std::min(kWallShearBins - 1, static_cast<int>(f * kWallShearBins));
+    if (bin < 0) continue;
+    const double outward = s >= sc ? 1.0 : -1.0;
+    sum[bin] += outward * ps.v[i].dot(w.tangent) / h;
+    count[bin] += 1;
+  }
+  d.wallShear.assign(kWallShearBins, 0.0);
+  for (int b = 0; b < kWallShearBins; ++b) d.wallShear[b] = count[b] > 0 ? sum[b] / count[b] : 0.0;
+}
+
+}  // namespace
 
 Diagnostics measure(const Solver& solver) {
   const ParticleSet& ps = solver.particles();
@@ -23,6 +198,7 @@ Diagnostics measure(const Solver& solver) {
     d.maxSpeed = std::max(d.maxSpeed, ps.v[i].norm());
     if (liquid) d.maxSpeedLiquid = std::max(d.maxSpeedLiquid, ps.v[i].norm());
   }
+  if (scene.phases[kLiquid].present) d.liquidArea = d.massLiquid / scene.phases[kLiquid].rho0;
   d.wallPenetrations = solver.wallPenetrations();
   d.interfaceParticles = solver.interfaceParticles();
   if (scene.surfaceTension.on) {
@@ -30,10 +206,19 @@ Diagnostics measure(const Solver& solver) {
     d.capillaryNumberLiquid = scene.phases[kLiquid].mu * d.maxSpeedLiquid / scene.surfaceTension.alpha;
   }
 
+  measureWetting(solver, d);
   const Body* drop = scene.drop();
   if (!drop) return d;
-  const Vec2 c = drop->center;
-  const double R = drop->radius, band = solver.kernel().support(), dx = scene.dx;
+  // About the drop's circle: the fitted one when it sits on a wall, else the initial one.
+  const bool onWall = std::isfinite(d.fitRadius);
+  const Vec2 c = onWall ? d.fitCentre : drop->center;
+  const double R = onWall ? d.fitRadius : drop->radius, band = solver.kernel().support(), dx = scene.dx;
+  const std::vector<WallSide> walls = wallSides(scene);
+  auto nearWall = [&](const Vec2& r) {
+    for (const WallSide& w : walls)
+      if (w.height(r) < band) return true;
+    return false;
+  };
   double mass = 0, pIn = 0, pOut = 0, nIn = 0, nOut = 0, extent = 0;
   Vec2 com = Vec2::Zero();
   for (size_t i = 0; i < ps.nFluid; ++i) {
@@ -42,9 +227,9 @@ Diagnostics measure(const Solver& solver) {
     if (ps.phase[i] == kLiquid) {
       mass += ps.m[i];
       com += ps.m[i] * ps.r[i];
-      if (dist < R - band) pIn += ps.p[i], nIn += 1;
+      if (dist < R - band && !nearWall(ps.r[i])) pIn += ps.p[i], nIn += 1;
       if (std::abs(rel.y()) < dx) extent = std::max(extent, std::abs(rel.x()) + 0.5 * dx);
-    } else if (dist > R + band) {
+    } else if (dist > R + band && !nearWall(ps.r[i])) {
       pOut += ps.p[i], nOut += 1;
     }
   }

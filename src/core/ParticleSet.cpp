@@ -11,6 +11,7 @@ void ParticleSet::resize(size_t n) {
   rho.resize(n, 0.0);
   p.resize(n, 0.0);
   phase.resize(n, kLiquid);
+  colour.resize(n, kSolid);
   id.resize(n, -1);
   noSlip.resize(n, 0);
   gradC.resize(n, Vec2::Zero());

@@ -45,6 +45,7 @@ Recorder::Recorder(const std::string& outDir, const Scene& scene)
       writeFrames_(scene.writeFrames),
       hasDrop_(scene.drop() != nullptr),
       surfaceTension_(scene.surfaceTension.on),
+      contactDiagnostics_(scene.drop() && !wallSides(scene).empty() && scene.phases[kGas].present),
       start_(std::chrono::steady_clock::now()) {
   std::error_code ec;
   std::filesystem::create_directories(outDir, ec);
@@ -53,6 +54,9 @@ Recorder::Recorder(const std::string& outDir, const Scene& scene)
 }
 
 void Recorder::observe(const Solver& solver) {
+  thetaDDeg_ = solver.scene().wetting.model == WettingProps::Model::Corrected
+                   ? solver.wetting().thetaD() * 180.0 / kPi
+                   : NAN;
   const double t = solver.time();
   // A small slack so that an output time hit by round-off is not missed.
   const double slack = 1e-9 * std::max(1.0, t);
@@ -67,6 +71,9 @@ void Recorder::observe(const Solver& solver) {
 }
 
 void Recorder::recordNow(const Solver& solver) {
+  thetaDDeg_ = solver.scene().wetting.model == WettingProps::Model::Corrected
+                   ? solver.wetting().thetaD() * 180.0 / kPi
+                   : NAN;
   if (solver.time() != lastRowTime_) writeRow(measure(solver));
   if (writeFrames_ && solver.time() != lastFrameTime_) writeFrame(solver);
 }
@@ -95,6 +102,23 @@ void Recorder::writeRow(const Diagnostics& d) {
                            {"liquid_com_y", d.liquidCentreOfMass.y()},
                            {"semi_axis_x", d.semiAxisX},
                            {"pressure_jump", d.pressureJump}});
+  }
+  if (contactDiagnostics_) {
+    row.insert(row.end(), {{"contact_angle_fit_deg", d.contactAngleFitDeg},
+                           {"contact_angle_local_deg", d.contactAngleLocalDeg},
+                           {"contact_angle_left_deg", d.contactAngleLeftDeg},
+                           {"contact_angle_right_deg", d.contactAngleRightDeg},
+                           {"theta_d_deg", thetaDDeg_},
+                           {"spread_factor", d.spreadFactor},
+                           {"spread_radius", d.spreadRadius},
+                           {"drop_height", d.dropHeight},
+                           {"contact_lines", double(d.contactLines)},
+                           {"normal_deviation_deg", d.maxNormalDeviationDeg}});
+    for (int b = 0; b < kWallShearBins; ++b) {
+      char name[32];
+      std::snprintf(name, sizeof name, "wall_shear_%02d", b);
+      row.push_back({name, d.wallShear.empty() ? NAN : d.wallShear[b]});
+    }
   }
   if (surfaceTension_) {
     row.insert(row.end(), {{"capillary_number", d.capillaryNumber},
@@ -149,11 +173,14 @@ void Recorder::writeSummary(const Solver& solver, const std::string& status, con
   for (const auto& [name, value] : caseMetrics(solver.scene(), history_))
     j << "  " << jsonString(name) << ": " << jsonNumber(value) << ",\n";
   j << "  \"final\": {\n";
-  // The contact-angle and spread diagnostics belong to the wetting models (method.md 4);
-  // until a scene has a contact line they are null.
-  j << "    \"contact_angle_fit_deg\": null,\n";
-  j << "    \"contact_angle_local_deg\": null,\n";
-  j << "    \"spread_factor\": null,\n";
+  // Contact-angle and spread diagnostics (method.md 4): null when no drop touches a wall.
+  j << "    \"contact_angle_fit_deg\": " << jsonNumber(d.contactAngleFitDeg) << ",\n";
+  j << "    \"contact_angle_local_deg\": " << jsonNumber(d.contactAngleLocalDeg) << ",\n";
+  j << "    \"spread_factor\": " << jsonNumber(d.spreadFactor) << ",\n";
+  j << "    \"drop_height\": " << jsonNumber(d.dropHeight) << ",\n";
+  j << "    \"fit_radius\": " << jsonNumber(d.fitRadius) << ",\n";
+  j << "    \"normal_deviation_deg\": " << jsonNumber(d.maxNormalDeviationDeg) << ",\n";
+  j << "    \"pressure_jump\": " << jsonNumber(d.pressureJump) << ",\n";
   j << "    \"kinetic_energy\": " << jsonNumber(d.kineticEnergyLiquid) << ",\n";
   j << "    \"kinetic_energy_gas\": " << jsonNumber(d.kineticEnergyGas) << ",\n";
   j << "    \"mass_drift_rel\": " << jsonNumber(massDrift) << ",\n";

@@ -336,6 +336,34 @@ Scene buildScene(const YAML::Node& root) {
     if (!s.phases[kLiquid].present || !s.phases[kGas].present)
       fail("surface_tension", top.child("surface_tension"), "needs both phases, liquid and gas");
   }
+  if (top.has("wetting")) {
+    MapReader w(top.child("wetting"), "wetting");
+    WettingProps& wp = s.wetting;
+    const std::string model = w.text("model", std::nullopt, {"none", "three_phase", "corrected"});
+    wp.model = model == "three_phase" ? WettingProps::Model::ThreePhase
+               : model == "corrected" ? WettingProps::Model::Corrected
+                                      : WettingProps::Model::None;
+    if (wp.model != WettingProps::Model::None && !s.surfaceTension.on)
+      fail(w.key("model"), w.child("model"), "a wetting model needs the surface_tension section");
+    // Both models' keys may stand in one file; `model` picks which apply.
+    const bool three = wp.model == WettingProps::Model::ThreePhase;
+    const bool corrected = wp.model == WettingProps::Model::Corrected;
+    wp.alphaSL = w.number("alpha_sl", three ? std::nullopt : std::optional<double>(0.0), 0, kInf);
+    wp.alphaSG = w.number("alpha_sg", three ? std::nullopt : std::optional<double>(0.0), 0, kInf);
+    if (three && std::abs(wp.alphaSG - wp.alphaSL) > s.surfaceTension.alpha)
+      fail(w.key("alpha_sl"), w.child("alpha_sl"),
+           "Young's law needs |alpha_sg - alpha_sl| <= alpha_lg = " + num(s.surfaceTension.alpha));
+    wp.thetaDeg = w.number("theta_deg", corrected ? std::nullopt : std::optional<double>(90.0), 0, 180, true, true);
+    wp.normalCorrection = w.flag("normal_correction", true);
+    wp.gradCCorrection = w.flag("gradc_correction", true);
+    wp.contactLayers = static_cast<int>(w.number("contact_layers", 2.0, 1, 4));
+    wp.contactWidth = w.number("contact_width", 1.0, 0.5, 10);
+    const std::string ws = w.text("wall_stress", std::string("mirror"), {"mirror", "zero", "colour"});
+    wp.wallStress = ws == "zero" ? WettingProps::WallStress::Zero
+                    : ws == "colour" ? WettingProps::WallStress::Colour
+                                     : WettingProps::WallStress::Mirror;
+    w.rejectUnknown();
+  }
   if (top.has("velocity_field")) {
     MapReader vf(top.child("velocity_field"), "velocity_field");
     vf.text("type", std::nullopt, {"mode2_eq14"});

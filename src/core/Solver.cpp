@@ -34,8 +34,15 @@ inline double powGamma(double x, double gamma) {
 }  // namespace
 
 Solver::Solver(const Scene& scene)
-    : scene_(scene), kernel_(scene.kernel, scene.h()) {
+    : scene_(scene), kernel_(scene.kernel, scene.h()), wetting_(scene_) {
   for (int ph : {kLiquid, kGas}) eta_[ph] = scene_.phases[ph].mu;
+  if (scene_.surfaceTension.on) {
+    alpha_[kLiquid][kGas] = alpha_[kGas][kLiquid] = scene_.surfaceTension.alpha;
+    if (scene_.wetting.model == WettingProps::Model::ThreePhase) {
+      alpha_[kLiquid][kSolid] = alpha_[kSolid][kLiquid] = scene_.wetting.alphaSL;
+      alpha_[kGas][kSolid] = alpha_[kSolid][kGas] = scene_.wetting.alphaSG;
+    }
+  }
   wallLayers_ = static_cast<int>(std::ceil(kernel_.support() / scene_.dx - 1e-9));
   const double margin = (wallLayers_ + 1) * scene_.dx + kernel_.support();
   gridLo_ = Vec2(scene_.xmin - margin, scene_.ymin - margin);
@@ -103,6 +110,7 @@ void Solver::fillLattice() {
     ps_.r[i] = r[i];
     ps_.v[i] = v[i];
     ps_.phase[i] = phase[i];
+    ps_.colour[i] = phase[i];
     ps_.m[i] = s.phases[phase[i]].rho0 / sigma0_;
     ps_.id[i] = static_cast<int32_t>(i);
   }
@@ -110,6 +118,7 @@ void Solver::fillLattice() {
     const size_t w = ps_.nFluid + k;
     ps_.r[w] = walls[k].r;
     ps_.phase[w] = kSolid;
+    ps_.colour[w] = kSolid;
     ps_.noSlip[w] = walls[k].noSlip;
     ps_.sigma[w] = sigma0_;  // wall volume = one lattice cell, fixed
     ps_.m[w] = 0.0;          // walls carry no mass: in the number-density form m_j never enters
@@ -263,6 +272,7 @@ void Solver::sortFluidByCell() {
   permute(ps_.a);
   permute(ps_.m);
   permute(ps_.phase);
+  permute(ps_.colour);
   permute(ps_.id);
 }
 
@@ -309,6 +319,7 @@ void Solver::buildGhosts() {
     ps_.v[k] = map.velocity(ps_.v[src]);
     ps_.m[k] = ps_.m[src];
     ps_.phase[k] = ps_.phase[src];
+    ps_.colour[k] = ps_.phase[src];
     ps_.id[k] = ps_.id[src];
   }
 }
@@ -317,9 +328,12 @@ void Solver::findNeighbours() {
   grid_.build(ps_.r, gridLo_, gridHi_, kernel_.support());
   const size_t nF = ps_.nFluid;
   const ParticleSet& ps = ps_;
-  // Fluid rows see everything; wall rows see only fluid (and fluid ghosts).
+  // Fluid rows see everything; wall rows see only fluid (and fluid ghosts), unless walls
+  // carry a stress from their temporary colour, which needs their wall neighbours too.
+  const bool wallPairs = scene_.wetting.model == WettingProps::Model::Corrected &&
+                         scene_.wetting.wallStress == WettingProps::WallStress::Colour;
   pairBuilder_.build(ps_.r, nF + ps_.nWall, grid_, kernel_,
-                     [&](size_t i, int32_t j) { return i < nF || !ps.isWall(j); }, pairs_);
+                     [&](size_t i, int32_t j) { return i < nF || wallPairs || !ps.isWall(j); }, pairs_);
 }
 
 // ------------------------------------------------------------------ physics
@@ -360,7 +374,16 @@ void Solver::copyToGhosts() {
 
 void Solver::computeSurfaceTension() {
   if (!scene_.surfaceTension.on) return;
-  interfaceParticles_ = computeSurfaceStress(pairs_, scene_.surfaceTension.alpha, kernel_.h(), ps_);
+  const WettingProps& wp = scene_.wetting;
+  const bool corrected = wp.model == WettingProps::Model::Corrected;
+  if (corrected) wetting_.update(ps_);
+  // Walls carry their own tensor in the three-phase model (Pi^sl + Pi^sg) and, as an
+  // option, from their temporary colour in the corrected one; otherwise Pi_wall = 0.
+  const bool wallRows = wp.model == WettingProps::Model::ThreePhase ||
+                        (corrected && wp.wallStress == WettingProps::WallStress::Colour);
+  const size_t rows = ps_.nFluid + (wallRows ? ps_.nWall : 0);
+  interfaceParticles_ = computeSurfaceStress(pairs_, alpha_, kernel_.h(), rows, ps_);
+  if (corrected) wetting_.correctNormals(ps_);
   const size_t base = ps_.ghostBegin();
 #pragma omp parallel for schedule(static)
   for (size_t g = 0; g < ps_.nGhost; ++g) {
@@ -382,6 +405,7 @@ void Solver::extrapolateWalls() {
     Vec2 sumRhoRW = Vec2::Zero(), sumVW = Vec2::Zero();
     for (uint32_t k = pairs_.start[w]; k < pairs_.start[w + 1]; ++k) {
       const int32_t f = pairs_.j[k];
+      if (ps_.phase[f] == kSolid) continue;  // wall-wall pairs exist only for the wall stress
       const double W = pairs_.W[k];
       sumW += W;
       sumPW += ps_.p[f] * W;
@@ -408,6 +432,9 @@ void Solver::extrapolateWalls() {
 void Solver::computeAccelerations() {
   const Vec2 g = scene_.gravity;
   const bool surfaceTension = scene_.surfaceTension.on;
+  // Corrected model: a wall neighbour takes the fluid particle's own tensor (see WettingProps).
+  const bool mirrorWall = scene_.wetting.model == WettingProps::Model::Corrected &&
+                          scene_.wetting.wallStress == WettingProps::WallStress::Mirror;
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < ps_.nFluid; ++i) {
     const double invS2i = 1.0 / (ps_.sigma[i] * ps_.sigma[i]);
@@ -423,7 +450,10 @@ void Solver::computeAccelerations() {
       const double invS2j = 1.0 / (ps_.sigma[j] * ps_.sigma[j]);
       const Vec2 dr(pairs_.dx[k], pairs_.dy[k]);
       force -= (pTermI + ps_.p[j] * invS2j) * Fr * dr;
-      if (surfaceTension && (piI || ps_.hasPi[j])) force += Fr * ((piTermI + ps_.Pi[j] * invS2j) * dr);
+      if (surfaceTension && (piI || ps_.hasPi[j])) {
+        const Sym2& piJ = mirrorWall && ps_.phase[j] == kSolid ? ps_.Pi[i] : ps_.Pi[j];
+        force += Fr * ((piTermI + piJ * invS2j) * dr);
+      }
       double etaIJ;
       if (ps_.phase[j] == kSolid) {
         if (!ps_.noSlip[j]) continue;

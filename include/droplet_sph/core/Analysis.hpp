@@ -35,6 +35,17 @@ double dropModeDamping(int n, double muIn, double muOut, double rhoIn, double rh
 // Period of the damped oscillator, 2 pi / sqrt(omega0^2 - gamma^2) (infinite if overdamped).
 double dampedPeriod(double omega0, double gamma);
 
+// The exact 2D cap of area A on a flat wall at angle theta (radians), no gravity:
+// A = R^2 (theta - sin theta cos theta), base half-width R sin theta, height R (1 - cos theta).
+struct Cap {
+  double radius, halfWidth, height;
+};
+Cap exactCap(double area, double theta);
+
+// The angle the scene's wetting model should produce (radians): theta_D for the corrected
+// model, Young's angle for the three-phase one; NaN without a wetting model.
+double targetContactAngle(const Scene& scene);
+
 // Metrics for summary.json ("name", value); exact references as "name_exact".
 std::vector<std::pair<std::string, double>> caseMetrics(const Scene& scene,
                                                         const std::vector<Diagnostics>& history);

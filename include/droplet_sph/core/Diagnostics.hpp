@@ -2,6 +2,7 @@
 #pragma once
 #include <cmath>
 #include <cstddef>
+#include <vector>
 
 #include "droplet_sph/core/Solver.hpp"
 
@@ -14,6 +15,7 @@ struct Diagnostics {
   double kineticEnergyLiquid = 0.0;  // sum 1/2 m |v|^2 over liquid particles
   double kineticEnergyGas = 0.0;
   double massLiquid = 0.0, massGas = 0.0;
+  double liquidArea = 0.0;           // sum m / rho0 over the liquid (its volume per unit depth)
   Vec2 momentum = Vec2::Zero();      // total over fluid particles
   double maxDensityDev = 0.0;        // max |rho/rho0 - 1| over fluid particles
   double maxSpeed = 0.0;
@@ -28,7 +30,25 @@ struct Diagnostics {
   double capillaryNumber = NAN;   // mu_liquid |u|max / alpha, |u|max over all fluid (spurious currents at rest)
   double capillaryNumberLiquid = NAN;  // the same with |u|max over the liquid only
   size_t interfaceParticles = 0;  // fluid particles carrying a surface stress
+
+  // Wetting (method.md 4), on the wall with the most liquid in its first layer; NaN when
+  // no drop touches a wall. Angles in degrees, measured inside the liquid.
+  int wettedWall = -1;               // index into wallSides(scene)
+  int contactLines = 0;              // on the wetted wall, inside the domain
+  double contactAngleFitDeg = NAN;   // (a) circle fit to the interface above the wall band
+  double contactAngleLocalDeg = NAN; // (b) line fit near the triple point, mean of the lines
+  double contactAngleLeftDeg = NAN, contactAngleRightDeg = NAN;  // (b) per line (low / high s)
+  double spreadFactor = NAN;         // contact-line diameter / initial drop diameter
+  double spreadRadius = NAN;         // half the contact-line diameter
+  double dropHeight = NAN;           // highest interface point above the wall
+  Vec2 fitCentre = Vec2::Constant(NAN);
+  double fitRadius = NAN;
+  double maxNormalDeviationDeg = NAN;  // computed vs exact (fitted circle) normals, above the band
+  std::vector<double> wallShear;     // du/dn of the first fluid layer, binned from the drop
+                                     // centre (0) to the domain side (1), outward positive
 };
+
+constexpr int kWallShearBins = 20;
 
 Diagnostics measure(const Solver& solver);
 

@@ -41,6 +41,8 @@ struct ParticleSet {
   std::vector<double> rho;       // density m sigma
   std::vector<double> p;         // pressure
   std::vector<int32_t> phase;    // kLiquid, kGas, kSolid
+  std::vector<int32_t> colour;   // phase seen by the colour gradient: the phase, or for walls
+                                 // the temporary liquid/gas colour of the corrected model
   std::vector<int32_t> id;       // stable id of a fluid/wall particle (ghosts: source id)
   std::vector<uint8_t> noSlip;   // walls: 1 no-slip, 0 free-slip
   std::vector<Vec2> gradC;       // colour gradient toward the other fluid phase (eq. 10)

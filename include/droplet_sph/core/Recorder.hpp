@@ -38,7 +38,8 @@ private:
   double lastRowTime_ = -1.0, lastFrameTime_ = -1.0;
   double rowInterval_, frameInterval_;
   bool writeFrames_;
-  bool hasDrop_, surfaceTension_;
+  bool hasDrop_, surfaceTension_, contactDiagnostics_;
+  double thetaDDeg_ = 0.0;
   std::vector<Diagnostics> history_;  // every timeseries row, for the end-of-run metrics
   bool haveInitial_ = false;
   Diagnostics initial_;

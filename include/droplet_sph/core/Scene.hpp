@@ -1,6 +1,7 @@
 // A scene: everything a run needs, loaded from YAML and validated on load.
 #pragma once
 #include <array>
+#include <cmath>
 #include <optional>
 #include <stdexcept>
 #include <string>
@@ -52,6 +53,30 @@ struct SurfaceTensionProps {
   double alpha = 0.0;  // alpha^lg
 };
 
+// How the contact angle is imposed at walls (method.md 2). Needs surface tension.
+struct WettingProps {
+  enum class Model { None, ThreePhase, Corrected } model = Model::None;
+  // three_phase (Hu & Adams): the walls are a third phase; Young: alpha_lg cos(theta) = alpha_sg - alpha_sl.
+  double alphaSL = 0.0, alphaSG = 0.0;
+  // corrected (the paper): theta_D, and its two corrections, each switchable.
+  double thetaDeg = 90.0;
+  bool normalCorrection = true;  // eq. 12 at contact-line particles
+  bool gradCCorrection = true;   // eq. 13: wall particles take the colour of the extended profile
+  int contactLayers = 2;         // fluid layers above the wall that count as "at the contact line"
+  double contactWidth = 1.0;     // ... within this many dx of the triple point along the wall
+                                 // (1: the particles on either side of it; 2 and more over-spread)
+  // What a wall particle contributes to the surface-stress pair sum of a fluid neighbour:
+  //  Mirror: the fluid particle's own Pi (Pi_j = Pi_i per pair). With it the wall transmits
+  //          the full contact-line traction alpha cos(theta_D) (method.md 2's f_cl).
+  //  Zero:   Pi_wall = 0 literally; the pair sum then transmits only half of it (measured:
+  //          0.217 vs 0.433 on the 90-degree drop at theta_D = 60), so the drop settles where
+  //          cos(theta) = cos(theta_D)/2.
+  //  Colour: walls carry Pi from their temporary colour (their traction goes into the wall).
+  enum class WallStress { Mirror, Zero, Colour } wallStress = WallStress::Mirror;
+  // Young's angle of the three-phase coefficients, radians (NaN outside [-1, 1]).
+  double youngAngle(double alphaLG) const { return std::acos((alphaSG - alphaSL) / alphaLG); }
+};
+
 // A velocity field given to the liquid at a time (gas set to rest): the divergence-free
 // mode-2 field of paper eq. 14 (with the sign of V_y fixed, see method.md 5, case rod).
 struct VelocityField {
@@ -79,6 +104,7 @@ struct Scene {
   std::vector<Body> bodies;
   Vec2 gravity = Vec2::Zero();
   SurfaceTensionProps surfaceTension;
+  WettingProps wetting;
   VelocityField velocityField;
 
   std::optional<double> fixedDt;  // empty: adaptive

@@ -9,6 +9,8 @@
 #include "droplet_sph/core/Kernels.hpp"
 #include "droplet_sph/core/ParticleSet.hpp"
 #include "droplet_sph/core/Scene.hpp"
+#include "droplet_sph/core/SurfaceTension.hpp"
+#include "droplet_sph/core/Wetting.hpp"
 
 namespace droplet_sph {
 
@@ -61,6 +63,8 @@ public:
   const StepTimings& timings() const { return timings_; }
   // Fluid particles that carry a surface stress this step (0 without surface tension).
   size_t interfaceParticles() const { return interfaceParticles_; }
+  // The wetting state: wall sides, contact lines (corrected model: every step), theta_D.
+  const Wetting& wetting() const { return wetting_; }
 
 private:
   // -- set-up
@@ -76,7 +80,7 @@ private:
   void computeNumberDensity(); // sigma_i = sum_j W_ij, rho = m sigma (discrete eq. 5)
   void computePressure();      // Tait EOS, paper eq. 7 (with the "-1", see method.md)
   void copyToGhosts();         // sigma, rho, p of each ghost from its source
-  void computeSurfaceTension(); // colour gradient + stress tensor, paper eqs. 9-10
+  void computeSurfaceTension(); // wall colours (eq. 13), stress tensor (eqs. 9-11), normals (eq. 12)
   void extrapolateWalls();     // Adami et al. 2012 wall pressure and velocity
   void computeAccelerations(); // momentum, paper eq. 6: pressure + viscous + body force
   double chooseTimeStep();     // fixed, capped by the adaptive limits
@@ -98,6 +102,8 @@ private:
   int wallLayers_ = 0;
   Vec2 gridLo_, gridHi_;
   StepTimings timings_;
+  Wetting wetting_;
+  PairCoefficients alpha_{};
   size_t interfaceParticles_ = 0;
   bool velocityFieldApplied_ = false;
 };

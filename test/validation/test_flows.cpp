@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "TestUtil.hpp"
+#include "../core/TestUtil.hpp"
 #include "droplet_sph/core/Diagnostics.hpp"
 
 using namespace droplet_sph;

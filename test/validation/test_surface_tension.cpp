@@ -5,7 +5,7 @@
 #include <cmath>
 #include <random>
 
-#include "TestUtil.hpp"
+#include "../core/TestUtil.hpp"
 
 using namespace droplet_sph;
 

@@ -1,0 +1,130 @@
+#include "droplet_sph/core/Wetting.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "droplet_sph/core/SurfaceTension.hpp"
+
+namespace droplet_sph {
+
+std::vector<WallSide> wallSides(const Scene& scene) {
+  std::vector<WallSide> out;
+  for (int side = 0; side < 4; ++side) {
+    if (!scene.isWall(side)) continue;
+    WallSide w;
+    w.side = side;
+    switch (side) {
+      case kLeft: w.normal = Vec2(1, 0), w.tangent = Vec2(0, 1), w.surface = scene.xmin; break;
+      case kRight: w.normal = Vec2(-1, 0), w.tangent = Vec2(0, 1), w.surface = scene.xmax; break;
+      case kBottom: w.normal = Vec2(0, 1), w.tangent = Vec2(1, 0), w.surface = scene.ymin; break;
+      case kTop: w.normal = Vec2(0, -1), w.tangent = Vec2(1, 0), w.surface = scene.ymax; break;
+    }
+    out.push_back(w);
+  }
+  return out;
+}
+
+std::vector<ContactLine> findContactLines(const ParticleSet& ps, const std::vector<WallSide>& walls,
+                                          double dx, std::vector<int>* majority) {
+  std::vector<ContactLine> lines;
+  if (majority) majority->assign(walls.size(), kGas);
+  struct Entry {
+    double s;
+    int phase;
+  };
+  std::vector<Entry> layer;
+  for (size_t k = 0; k < walls.size(); ++k) {
+    const WallSide& w = walls[k];
+    layer.clear();
+    auto consider = [&](size_t i) {
+      const double h = w.height(ps.r[i]);
+      if (h > -0.5 * dx && h < dx) layer.push_back({w.s(ps.r[i]), ps.phase[i]});
+    };
+    for (size_t i = 0; i < ps.nFluid; ++i) consider(i);
+    for (size_t i = ps.ghostBegin(); i < ps.size(); ++i) consider(i);
+    if (layer.empty()) continue;
+    std::sort(layer.begin(), layer.end(), [](const Entry& a, const Entry& b) { return a.s < b.s; });
+    const double gap = 2.0 * dx;
+    // A single particle of the other phase between two of one phase is noise.
+    for (size_t i = 1; i + 1 < layer.size(); ++i)
+      if (layer[i - 1].phase == layer[i + 1].phase && layer[i].phase != layer[i - 1].phase &&
+          layer[i].s - layer[i - 1].s < gap && layer[i + 1].s - layer[i].s < gap)
+        layer[i].phase = layer[i - 1].phase;
+    size_t liquid = 0;
+    for (size_t i = 0; i < layer.size(); ++i) {
+      liquid += layer[i].phase == kLiquid;
+      if (i == 0) continue;
+      const Entry &a = layer[i - 1], &b = layer[i];
+      if (a.phase == b.phase || b.s - a.s > gap) continue;
+      ContactLine cl;
+      cl.wall = static_cast<int>(k);
+      cl.s = 0.5 * (a.s + b.s);
+      cl.point = w.at(cl.s);
+      cl.towardGas = a.phase == kLiquid ? w.tangent : Vec2(-w.tangent);
+      lines.push_back(cl);
+    }
+    if (majority) (*majority)[k] = 2 * liquid > layer.size() ? kLiquid : kGas;
+  }
+  return lines;
+}
+
+Wetting::Wetting(const Scene& scene)
+    : scene_(scene), walls_(wallSides(scene)), theta_(scene.wetting.thetaDeg * kPi / 180.0) {}
+
+namespace {
+// The contact line on wall k nearest to s along the wall, or nullptr.
+const ContactLine* nearestLine(const std::vector<ContactLine>& lines, int k, double s) {
+  const ContactLine* best = nullptr;
+  for (const ContactLine& cl : lines)
+    if (cl.wall == k && (!best || std::abs(cl.s - s) < std::abs(best->s - s))) best = &cl;
+  return best;
+}
+}  // namespace
+
+void Wetting::update(ParticleSet& ps) {
+  const WettingProps& wp = scene_.wetting;
+  lines_ = findContactLines(ps, walls_, scene_.dx, &majority_);
+  if (wp.model != WettingProps::Model::Corrected || !wp.gradCCorrection) return;
+  // Eq. 13 as a half-plane test: a wall particle is liquid if it lies on the liquid side of
+  // the extended profile through the nearest triple point of its wall; with no triple point
+  // on that wall it takes the wall's first-layer majority (gas when the drop does not touch).
+  for (size_t i = ps.wallBegin(); i < ps.ghostBegin(); ++i) {
+    int k = -1;
+    double depth = 0.0;
+    for (size_t w = 0; w < walls_.size(); ++w) {
+      const double d = -walls_[w].height(ps.r[i]);
+      if (d > depth) depth = d, k = static_cast<int>(w);
+    }
+    if (k < 0) continue;
+    const ContactLine* cl = nearestLine(lines_, k, walls_[k].s(ps.r[i]));
+    if (!cl) {
+      ps.colour[i] = majority_[k];
+      continue;
+    }
+    const Vec2 n = cl->normal(walls_[k], theta_);
+    ps.colour[i] = (ps.r[i] - cl->point).dot(n) < 0.0 ? kLiquid : kGas;
+  }
+}
+
+void Wetting::correctNormals(ParticleSet& ps) const {
+  const WettingProps& wp = scene_.wetting;
+  if (wp.model != WettingProps::Model::Corrected || !wp.normalCorrection || lines_.empty()) return;
+  const double dx = scene_.dx, alpha = scene_.surfaceTension.alpha;
+  const double tiny = 1e-6 / (scene_.hOverDx * dx);
+  for (size_t i = 0; i < ps.nFluid; ++i) {
+    for (size_t k = 0; k < walls_.size(); ++k) {
+      const double h = walls_[k].height(ps.r[i]);
+      if (h >= wp.contactLayers * dx) continue;
+      const ContactLine* cl = nearestLine(lines_, static_cast<int>(k), walls_[k].s(ps.r[i]));
+      if (!cl || std::abs(walls_[k].s(ps.r[i]) - cl->s) > wp.contactWidth * dx) continue;
+      const double g = ps.gradC[i].norm();
+      if (g < tiny) continue;
+      const Vec2 n = cl->normal(walls_[k], theta_);
+      ps.Pi[i] = surfaceStress(alpha, g, ps.phase[i] == kLiquid ? n : Vec2(-n));
+      ps.hasPi[i] = 1;
+      break;
+    }
+  }
+}
+
+}  // namespace droplet_sph

@@ -1,0 +1,89 @@
+// Contact angle (method.md 2, 5): the paper's corrected model and the Hu-Adams
+// three-phase baseline on the sessile90, relax60 and 120-degree cases at dx = 0.5/45,
+// against the exact equilibrium caps.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../core/TestUtil.hpp"
+
+using namespace droplet_sph;
+
+namespace {
+
+struct WetRun {
+  std::map<std::string, double> m;
+  size_t penetrations = 0;
+  double massDrift = 0;
+};
+
+WetRun run(const std::string& file, Overrides o) {
+  o.push_back({"resolution.dx", "0.5/45"});
+  const Scene scene = loadSceneFile(test::sourcePath("config/scenes/" + file), o);
+  Solver* s = nullptr;
+  WetRun r;
+  const Diagnostics d0 = measure(Solver(scene));
+  r.m = test::runCaseMetrics(scene, &s);
+  const Diagnostics d1 = measure(*s);
+  r.penetrations = d1.wallPenetrations;
+  r.massDrift = std::abs(d1.massLiquid + d1.massGas - d0.massLiquid - d0.massGas) / (d0.massLiquid + d0.massGas);
+  std::cout << file;
+  for (const auto& [k, v] : o) std::cout << " " << k << "=" << v;
+  std::cout << ": angle fit " << r.m.at("contact_angle_fit_deg") << " local " << r.m.at("contact_angle_local_deg")
+            << " (target " << r.m.at("contact_angle_exact") << "), D/D0 " << r.m.at("spread_factor") << " (exact "
+            << r.m.at("spread_factor_exact") << "), height " << r.m.at("drop_height") << " (exact "
+            << r.m.at("drop_height_exact") << "), jump " << r.m.at("pressure_jump") << " (exact "
+            << r.m.at("pressure_jump_exact") << "), wall shear " << r.m.at("max_wall_shear") << " peak "
+            << r.m.at("peak_wall_shear") << "\n";
+  return r;
+}
+
+void expectClean(const WetRun& r) {
+  EXPECT_EQ(r.penetrations, 0u);       // no particle enters a wall
+  EXPECT_LT(r.massDrift, 1e-13);       // each particle keeps its mass and phase
+}
+
+TEST(Wetting, CorrectedRelax60ReachesTheExactCap) {
+  const WetRun r = run("relax60.yaml", {});
+  EXPECT_NEAR(r.m.at("spread_factor_exact"), 1.3850, 0.01);  // the lattice area is ~0.5% off pi R^2/2
+  EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 60.0, 3.0);   // issue 4: within 3 degrees
+  EXPECT_NEAR(r.m.at("spread_factor") / r.m.at("spread_factor_exact"), 1.0, 0.03);  // issue 4: within 3%
+  expectClean(r);
+}
+
+TEST(Wetting, ThreePhaseRelax60ReachesYoungAngle) {
+  const WetRun r = run("relax60.yaml", {{"wetting.model", "three_phase"}});
+  EXPECT_NEAR(r.m.at("contact_angle_exact"), 60.0, 1e-9);   // Young: cos = (1 - 0.5) / 1
+  EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 60.0, 6.0);  // issue 4: within 6 degrees
+  expectClean(r);
+}
+
+TEST(Wetting, Sessile90StaysAt90WithLowWallShear) {
+  const WetRun corrected = run("sessile90.yaml", {{"time.end", "1.0"}});
+  const WetRun three = run("sessile90.yaml", {{"time.end", "1.0"}, {"wetting.model", "three_phase"}});
+  EXPECT_NEAR(corrected.m.at("contact_angle_fit_deg"), 90.0, 2.0);  // issue 4: within 2 degrees
+  EXPECT_NEAR(corrected.m.at("spread_factor"), 1.0, 0.03);
+  // issue 4: wall shear at least 10x below the three-phase model's (paper: 160x).
+  EXPECT_LT(10 * corrected.m.at("max_wall_shear"), three.m.at("max_wall_shear"));
+  expectClean(corrected);
+  expectClean(three);
+}
+
+TEST(Wetting, YoungAngle120HonouredByBothModels) {
+  // One parameter set, alpha_lg = 1, alpha_sg = 0.6, alpha_sl = 1.1: Young gives 120 degrees.
+  // The three-phase model uses the coefficients; the corrected one theta_D = that angle.
+  const Overrides set{{"wetting.alpha_sl", "1.1"}, {"wetting.alpha_sg", "0.6"}, {"wetting.theta_deg", "120"}};
+  Overrides corr = set, three = set;
+  three.push_back({"wetting.model", "three_phase"});
+  const WetRun c = run("relax60.yaml", corr);
+  const WetRun t = run("relax60.yaml", three);
+  EXPECT_NEAR(t.m.at("contact_angle_exact"), 120.0, 1e-9);
+  EXPECT_NEAR(c.m.at("spread_factor_exact"), 0.6827, 0.01);
+  EXPECT_NEAR(c.m.at("spread_factor") / c.m.at("spread_factor_exact"), 1.0, 0.04);  // issue 4: 4%
+  EXPECT_NEAR(c.m.at("contact_angle_fit_deg"), 120.0, 3.0);
+  EXPECT_NEAR(t.m.at("contact_angle_fit_deg"), 120.0, 6.0);
+  expectClean(c);
+  expectClean(t);
+}
+
+}  // namespace
