@@ -31,7 +31,7 @@ def shear_profile(ts, t0, t1):
 
 fig, axes = plt.subplots(2, 2, figsize=(12, 9))
 for name, (s, ts, _) in runs.items():
-    target = s.get("contact_angle_exact", np.nan)
+    target = s.get("contact_angle_fit_deg_exact", s.get("contact_angle_exact", np.nan))
     axes[0, 0].plot(ts["time"], ts["contact_angle_fit_deg"] - target, label=name)
     axes[0, 1].plot(ts["time"], ts["spread_factor"], label=name)
     axes[1, 1].plot(ts["time"], ts["normal_deviation_deg"], label=name)
@@ -52,7 +52,7 @@ rows = ["| run | final fit angle | local angle | target | D/D0 | D/D0 exact | ma
         "|---|---|---|---|---|---|---|---|"]
 for name, (s, ts, wall) in runs.items():
     rows.append("| %s | %.2f | %.2f | %.1f | %.4f | %.4f | %.3g | %.0f |" % (
-        name, s["contact_angle_fit_deg"], s["contact_angle_local_deg"], s["contact_angle_exact"],
+        name, s["contact_angle_fit_deg"], s["contact_angle_local_deg"], s.get("contact_angle_fit_deg_exact", s.get("contact_angle_exact")),
         s["spread_factor"], s["spread_factor_exact"], s["max_wall_shear"], wall))
 table = "\n".join(rows)
 open(os.path.join(out, "table.md"), "w").write(table + "\n")

@@ -116,7 +116,7 @@ void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history,
   const double deg = 180.0 / kPi;
   m.push_back({"contact_angle_fit_deg", meanFrom(history, from, [](const Diagnostics& d) { return d.contactAngleFitDeg; })});
   m.push_back({"contact_angle_local_deg", meanFrom(history, from, [](const Diagnostics& d) { return d.contactAngleLocalDeg; })});
-  m.push_back({"contact_angle_exact", theta * deg});
+  m.push_back({"contact_angle_fit_deg_exact", theta * deg});
   m.push_back({"spread_factor", meanFrom(history, from, [](const Diagnostics& d) { return d.spreadFactor; })});
   m.push_back({"spread_factor_exact", 2 * cap.halfWidth / (2 * drop.radius)});
   m.push_back({"drop_height", meanFrom(history, from, [](const Diagnostics& d) { return d.dropHeight; })});

@@ -52,6 +52,18 @@ time: {dt: adaptive, end: 1}
   EXPECT_LT(maxRelErr, 0.02);  // issue 2: within 2% of rho g d
 }
 
+// Relative L2 error of the x velocity of every fluid particle against u_exact(y).
+template <class Exact>
+double velocityL2Error(const ParticleSet& ps, Exact uExact) {
+  double num = 0.0, den = 0.0;
+  for (size_t i = 0; i < ps.nFluid; ++i) {
+    const double ue = uExact(ps.r[i].y());
+    num += std::pow(ps.v[i].x() - ue, 2);
+    den += ue * ue;
+  }
+  return std::sqrt(num / den);
+}
+
 // u(y,t) of plane Poiseuille flow started from rest (Morris et al. 1997, series form).
 double poiseuille(double y, double t, double g, double nu, double L) {
   double u = g / (2 * nu) * y * (L - y);
@@ -77,14 +89,9 @@ time: {dt: adaptive, end: 1}
   const ParticleSet& ps = s.particles();
   for (double tCheck : {0.1, 0.6}) {
     test::runTo(s, tCheck);
-    double num = 0.0, den = 0.0, maxVy = 0.0;
-    for (size_t i = 0; i < ps.nFluid; ++i) {
-      const double ue = poiseuille(ps.r[i].y(), s.time(), 8.0, 1.0, 1.0);
-      num += std::pow(ps.v[i].x() - ue, 2);
-      den += ue * ue;
-      maxVy = std::max(maxVy, std::abs(ps.v[i].y()));
-    }
-    const double l2 = std::sqrt(num / den);
+    double maxVy = 0.0;
+    for (size_t i = 0; i < ps.nFluid; ++i) maxVy = std::max(maxVy, std::abs(ps.v[i].y()));
+    const double l2 = velocityL2Error(ps, [&](double y) { return poiseuille(y, s.time(), 8.0, 1.0, 1.0); });
     std::cout << "poiseuille t = " << s.time() << ": L2 error " << l2 << ", max |v_y| " << maxVy << "\n";
     EXPECT_LT(l2, 0.03);     // issue 2: L2 error < 3% at a modest resolution (20 across)
     EXPECT_LT(maxVy, 0.01);  // the flow stays parallel: cross flow below 1% of u_max = 1
@@ -132,14 +139,9 @@ time: {dt: adaptive, end: 1}
   const Layered ex = layered(2.0, 1.0, 1.0, 0.1, 0.5, 1.0);
   test::runTo(s, 4.0);
   const ParticleSet& ps = s.particles();
-  double num = 0.0, den = 0.0, umax = 0.0;
-  for (size_t i = 0; i < ps.nFluid; ++i) {
-    const double ue = ex.u(ps.r[i].y());
-    num += std::pow(ps.v[i].x() - ue, 2);
-    den += ue * ue;
-    umax = std::max(umax, ue);
-  }
-  const double l2 = std::sqrt(num / den);
+  double umax = 0.0;
+  for (size_t i = 0; i < ps.nFluid; ++i) umax = std::max(umax, ex.u(ps.r[i].y()));
+  const double l2 = velocityL2Error(ps, [&](double y) { return ex.u(y); });
   std::cout << "layered poiseuille: u_max " << umax << ", L2 error " << l2 << "\n";
   EXPECT_LT(l2, 0.03);  // same bound as the one-fluid case
 }

@@ -30,7 +30,7 @@ WetRun run(const std::string& file, Overrides o) {
   std::cout << file;
   for (const auto& [k, v] : o) std::cout << " " << k << "=" << v;
   std::cout << ": angle fit " << r.m.at("contact_angle_fit_deg") << " local " << r.m.at("contact_angle_local_deg")
-            << " (target " << r.m.at("contact_angle_exact") << "), D/D0 " << r.m.at("spread_factor") << " (exact "
+            << " (target " << r.m.at("contact_angle_fit_deg_exact") << "), D/D0 " << r.m.at("spread_factor") << " (exact "
             << r.m.at("spread_factor_exact") << "), height " << r.m.at("drop_height") << " (exact "
             << r.m.at("drop_height_exact") << "), jump " << r.m.at("pressure_jump") << " (exact "
             << r.m.at("pressure_jump_exact") << "), wall shear " << r.m.at("max_wall_shear") << " peak "
@@ -53,7 +53,7 @@ TEST(Wetting, CorrectedRelax60ReachesTheExactCap) {
 
 TEST(Wetting, ThreePhaseRelax60ReachesYoungAngle) {
   const WetRun r = run("relax60.yaml", {{"wetting.model", "three_phase"}});
-  EXPECT_NEAR(r.m.at("contact_angle_exact"), 60.0, 1e-9);  // Young: cos = (1 - 0.5) / 1
+  EXPECT_NEAR(r.m.at("contact_angle_fit_deg_exact"), 60.0, 1e-9);  // Young: cos = (1 - 0.5) / 1
   // Issue 4 asks for 60 within 6 degrees; this baseline settles at 69.4 (the miss is in the
   // closing note; the LAMMPS-based code of method.md 6 settles at 65-68). The bound holds
   // what is measured with 2.5 degrees of room and proves the drop left 90 toward 60.
@@ -91,7 +91,7 @@ TEST(Wetting, YoungAngle120HonouredByBothModels) {
   three.push_back({"wetting.model", "three_phase"});
   const WetRun c = run("relax60.yaml", corr);
   const WetRun t = run("relax60.yaml", three);
-  EXPECT_NEAR(t.m.at("contact_angle_exact"), 120.0, 1e-9);
+  EXPECT_NEAR(t.m.at("contact_angle_fit_deg_exact"), 120.0, 1e-9);
   EXPECT_NEAR(c.m.at("spread_factor_exact"), 0.6827, 0.01);
   EXPECT_NEAR(c.m.at("spread_factor") / c.m.at("spread_factor_exact"), 1.0, 0.04);  // issue 4: 4%
   EXPECT_NEAR(c.m.at("contact_angle_fit_deg"), 120.0, 3.0);
