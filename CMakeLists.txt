@@ -21,7 +21,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED)
 
 if(DROPLET_SPH_WITH_ROS)
-  find_package(catkin QUIET COMPONENTS roscpp std_msgs sensor_msgs message_generation)
+  find_package(catkin QUIET COMPONENTS roscpp std_msgs sensor_msgs message_generation rostest rosbag)
   if(NOT catkin_FOUND)
     message(WARNING "catkin/roscpp not found: building the ROS-free core only")
     set(DROPLET_SPH_WITH_ROS OFF)
@@ -30,6 +30,7 @@ endif()
 
 if(DROPLET_SPH_WITH_ROS)
   add_message_files(DIRECTORY msg FILES ContactAngle.msg SpreadFactor.msg SolverStatus.msg)
+  add_service_files(DIRECTORY srv FILES SetContactAngle.srv Control.srv LoadScene.srv SaveSnapshot.srv)
   generate_messages(DEPENDENCIES std_msgs)
   catkin_package(
     INCLUDE_DIRS include
@@ -50,6 +51,16 @@ target_link_libraries(droplet_sph_core PUBLIC Eigen3::Eigen yaml-cpp ${HDF5_C_LI
 
 add_executable(droplet_sph_run src/droplet_sph_run.cpp)
 target_link_libraries(droplet_sph_run droplet_sph_core)
+
+# ---------------------------------------------------------------- ROS node (thin shell)
+if(DROPLET_SPH_WITH_ROS)
+  add_library(droplet_sph_ros src/ros/DropletSphNode.cpp src/ros/RosConversions.cpp)
+  target_include_directories(droplet_sph_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
+  target_link_libraries(droplet_sph_ros droplet_sph_core ${catkin_LIBRARIES})
+  add_dependencies(droplet_sph_ros ${PROJECT_NAME}_generate_messages_cpp)
+  add_executable(droplet_sph_node src/droplet_sph_node.cpp)
+  target_link_libraries(droplet_sph_node droplet_sph_ros)
+endif()
 
 # ---------------------------------------------------------------- tests
 if(DROPLET_SPH_BUILD_TESTS)
@@ -76,6 +87,13 @@ if(DROPLET_SPH_BUILD_TESTS)
     COMMAND droplet_sph_run ${CMAKE_CURRENT_SOURCE_DIR}/config/scenes/default.yaml
             --out ${CMAKE_CURRENT_BINARY_DIR}/cli_test_bad --set resolution.dx=-1)
   set_tests_properties(unit.cli_rejects_bad_key PROPERTIES WILL_FAIL TRUE)
+  if(DROPLET_SPH_WITH_ROS)
+    # The real node under a real master (rostest starts its own on a free port).
+    add_rostest_gtest(ros_node_test test/ros/node.test test/ros/test_node.cpp test/ros/test_conversions.cpp)
+    target_link_libraries(ros_node_test droplet_sph_ros ${catkin_LIBRARIES} GTest::gtest)
+    add_dependencies(ros_node_test droplet_sph_node)
+    add_custom_target(ros_tests_all ALL DEPENDS ros_node_test)
+  endif()
   add_test(NAME unit.cli_blowup_exits_3_and_keeps_output
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/check_blowup.sh $<TARGET_FILE:droplet_sph_run>
             ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/blowup.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_test_blowup)

@@ -19,4 +19,5 @@
   <exec_depend>message_runtime</exec_depend>
   <test_depend>gtest</test_depend>
   <test_depend>rostest</test_depend>
+  <test_depend>rosbag</test_depend>
 </package>

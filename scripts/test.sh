@@ -8,6 +8,7 @@ cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 export PATH=/usr/bin:$PATH
 export ROS_HOME=$PWD/build/ros_home ROS_LOG_DIR=$PWD/build/ros_home/log
+mkdir -p "$ROS_LOG_DIR"
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
 
 bash scripts/build.sh

@@ -128,7 +128,7 @@ void Recorder::writeRow(const Diagnostics& d) {
   h5_->appendTimeseries(row);
 }
 
-void Recorder::writeFrame(const Solver& solver) {
+Frame makeFrame(const Solver& solver) {
   const ParticleSet& ps = solver.particles();
   const size_t n = ps.nFluid + ps.nWall;  // ghosts are images, not data
   Frame f;
@@ -146,6 +146,11 @@ void Recorder::writeFrame(const Solver& solver) {
     f.phase[i] = ps.phase[i];
     f.id[i] = ps.id[i];
   }
+  return f;
+}
+
+void Recorder::writeFrame(const Solver& solver) {
+  const Frame f = makeFrame(solver);
   h5_->writeFrame(f);
   lastFrameTime_ = f.time;
 }

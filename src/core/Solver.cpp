@@ -126,6 +126,15 @@ void Solver::fillLattice() {
   }
 }
 
+void Solver::setContactAngle(double theta) {
+  if (scene_.wetting.model != WettingProps::Model::Corrected)
+    throw std::invalid_argument("theta_D needs the corrected wetting model; this scene's is not");
+  if (!(theta > 0.0 && theta < kPi))
+    throw std::invalid_argument("theta_D = " + std::to_string(theta * 180 / kPi) +
+                                " degrees: allowed range (0, 180)");
+  wetting_.setThetaD(theta);
+}
+
 // ------------------------------------------------------------------ integration
 
 namespace {

@@ -12,6 +12,9 @@
 
 namespace droplet_sph {
 
+// The fluid and wall particles of the current state (ghosts left out).
+Frame makeFrame(const Solver& solver);
+
 class Recorder {
 public:
   // Creates `outDir` if needed and opens outDir/run.h5. Throws H5Error / std::runtime_error.

@@ -65,6 +65,9 @@ public:
   size_t interfaceParticles() const { return interfaceParticles_; }
   // The wetting state: wall sides, contact lines (corrected model: every step), theta_D.
   const Wetting& wetting() const { return wetting_; }
+  // theta_D of the corrected model, radians in (0, pi); takes effect on the next step.
+  // Throws std::invalid_argument outside (0, pi) or when the scene's model is not corrected.
+  void setContactAngle(double theta);
 
 private:
   // -- set-up

@@ -1,0 +1,89 @@
+// The ROS node: a thin shell around one core Solver. The solver runs in its own thread;
+// service calls only validate and queue commands, and a wall-clock timer publishes the
+// latest snapshot, so neither ever waits for a step. No physics here.
+#pragma once
+#include <ros/ros.h>
+
+#include <atomic>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <thread>
+
+#include "droplet_sph/Control.h"
+#include "droplet_sph/LoadScene.h"
+#include "droplet_sph/SaveSnapshot.h"
+#include "droplet_sph/SetContactAngle.h"
+#include "droplet_sph/core/Diagnostics.hpp"
+#include "droplet_sph/core/H5Output.hpp"
+#include "droplet_sph/core/Recorder.hpp"
+#include "droplet_sph/core/Scene.hpp"
+#include "droplet_sph/core/Solver.hpp"
+
+namespace droplet_sph {
+
+class DropletSphNode {
+public:
+  // Reads the parameters and loads the scene; throws std::runtime_error with a one-line
+  // reason on a bad parameter or scene.
+  DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh);
+  ~DropletSphNode();
+
+private:
+  enum class State { Idle, Running, Paused, Finished, Failed };
+  static const char* stateName(State s);
+
+  struct Snapshot {
+    Frame frame;
+    Diagnostics diag;
+    double thetaDDeg = NAN;
+    State state = State::Idle;
+    double dt = 0.0, stepsPerS = 0.0, realTimeFactor = 0.0, massDrift = 0.0;
+    size_t fluid = 0;
+    std::string lastError;
+    std::string sceneText;
+  };
+
+  void solverLoop();
+  void takeSnapshot(State state, const std::string& error);
+  void onPublish(const ros::WallTimerEvent&);
+  bool onSetContactAngle(SetContactAngle::Request& req, SetContactAngle::Response& res);
+  bool onControl(Control::Request& req, Control::Response& res);
+  bool onLoadScene(LoadScene::Request& req, LoadScene::Response& res);
+  bool onSaveSnapshot(SaveSnapshot::Request& req, SaveSnapshot::Response& res);
+
+  // parameters
+  std::string frameId_ = "droplet_sph";
+  std::string outputDir_;
+  double publishRate_ = 10.0;
+  bool autostart_ = true, exitAtEnd_ = false;
+
+  ros::Publisher particlesPub_, anglePub_, spreadPub_, statusPub_;
+  std::vector<ros::ServiceServer> services_;
+  ros::WallTimer timer_;
+
+  // Commands from the services, applied by the solver thread between steps (mutex_).
+  std::mutex mutex_;
+  State state_ = State::Idle;
+  long stepBudget_ = 0;                   // "step N": steps still to take before pausing
+  bool resetRequested_ = false;
+  std::optional<double> pendingTheta_;    // radians
+  std::unique_ptr<Scene> pendingScene_;
+  std::string lastError_;
+
+  // Owned by the solver thread.
+  Scene scene_;
+  std::unique_ptr<Solver> solver_;
+  std::unique_ptr<Recorder> recorder_;
+  double initialMass_ = 0.0;
+
+  // The latest state, for the publisher and save_snapshot (snapMutex_).
+  std::mutex snapMutex_;
+  Snapshot snap_;
+
+  std::atomic<bool> quit_{false};
+  std::thread worker_;
+};
+
+}  // namespace droplet_sph

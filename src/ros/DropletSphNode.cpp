@@ -1,0 +1,330 @@
+#include "droplet_sph/ros/DropletSphNode.hpp"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+
+#include "droplet_sph/ContactAngle.h"
+#include "droplet_sph/SolverStatus.h"
+#include "droplet_sph/SpreadFactor.h"
+#include "droplet_sph/ros/RosConversions.hpp"
+
+namespace droplet_sph {
+
+namespace {
+constexpr double kDeg = 180.0 / kPi;
+
+double totalMass(const Solver& s) {
+  const Diagnostics d = measure(s);
+  return d.massLiquid + d.massGas;
+}
+}  // namespace
+
+const char* DropletSphNode::stateName(State s) {
+  switch (s) {
+    case State::Idle: return "idle";
+    case State::Running: return "running";
+    case State::Paused: return "paused";
+    case State::Finished: return "finished";
+    case State::Failed: return "failed";
+  }
+  return "?";
+}
+
+DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
+  std::string scenePath, sceneYaml;
+  pnh.param<std::string>("scene", scenePath, "");
+  pnh.param<std::string>("scene_yaml", sceneYaml, "");
+  pnh.param<std::string>("frame_id", frameId_, "droplet_sph");
+  pnh.param<std::string>("output_dir", outputDir_, "");
+  pnh.param("publish_rate", publishRate_, 10.0);
+  pnh.param("autostart", autostart_, true);
+  pnh.param("exit_at_end", exitAtEnd_, false);
+  if (!(publishRate_ > 0.0 && publishRate_ <= 1000.0))
+    throw std::runtime_error("parameter ~publish_rate = " + std::to_string(publishRate_) + ": allowed range (0, 1000] Hz");
+  if (frameId_.empty()) throw std::runtime_error("parameter ~frame_id is empty: give a frame name");
+  if (scenePath.empty() == sceneYaml.empty())
+    throw std::runtime_error("give exactly one of the parameters ~scene (a path) or ~scene_yaml (inline YAML)");
+  scene_ = scenePath.empty() ? loadSceneText(sceneYaml) : loadSceneFile(scenePath);  // SceneError is one line
+  solver_ = std::make_unique<Solver>(scene_);
+  initialMass_ = totalMass(*solver_);
+  if (!outputDir_.empty()) {
+    recorder_ = std::make_unique<Recorder>(outputDir_, scene_);
+    recorder_->observe(*solver_);
+  }
+  state_ = autostart_ ? State::Running : State::Idle;
+  takeSnapshot(state_, "");
+
+  particlesPub_ = pnh.advertise<sensor_msgs::PointCloud2>("particles", 2);
+  anglePub_ = pnh.advertise<ContactAngle>("contact_angle", 10);
+  spreadPub_ = pnh.advertise<SpreadFactor>("spread_factor", 10);
+  statusPub_ = pnh.advertise<SolverStatus>("status", 10);
+  services_.push_back(pnh.advertiseService("set_contact_angle", &DropletSphNode::onSetContactAngle, this));
+  services_.push_back(pnh.advertiseService("control", &DropletSphNode::onControl, this));
+  services_.push_back(pnh.advertiseService("load_scene", &DropletSphNode::onLoadScene, this));
+  services_.push_back(pnh.advertiseService("save_snapshot", &DropletSphNode::onSaveSnapshot, this));
+  timer_ = nh.createWallTimer(ros::WallDuration(1.0 / publishRate_), &DropletSphNode::onPublish, this);
+  worker_ = std::thread(&DropletSphNode::solverLoop, this);
+  ROS_INFO("droplet_sph_node: scene '%s', %zu fluid + %zu wall particles, publishing at %.1f Hz in frame '%s'",
+           scene_.name.c_str(), solver_->particles().nFluid, solver_->particles().nWall, publishRate_,
+           frameId_.c_str());
+}
+
+DropletSphNode::~DropletSphNode() {
+  quit_ = true;
+  if (worker_.joinable()) worker_.join();
+}
+
+// ------------------------------------------------------------------ solver thread
+
+void DropletSphNode::solverLoop() {
+  using clock = std::chrono::steady_clock;
+  auto lastSnap = clock::now(), rateStart = clock::now();
+  long rateSteps = 0;
+  double rateSim = 0.0, stepsPerS = 0.0, rtf = 0.0;
+  const auto snapEvery = std::chrono::duration<double>(0.5 / publishRate_);
+  while (!quit_) {
+    State state;
+    std::string error;
+    bool stepping;
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      try {
+        if (pendingScene_) {
+          scene_ = *pendingScene_;
+          pendingScene_.reset();
+          resetRequested_ = true;
+        }
+        if (resetRequested_) {
+          solver_ = std::make_unique<Solver>(scene_);
+          initialMass_ = totalMass(*solver_);
+          resetRequested_ = false;
+          if (state_ == State::Finished || state_ == State::Failed) state_ = State::Paused;
+          lastError_.clear();
+          lastSnap = clock::time_point{};  // publish the reset state at once
+        }
+        if (pendingTheta_) {
+          solver_->setContactAngle(*pendingTheta_);
+          pendingTheta_.reset();
+        }
+      } catch (const std::exception& e) {
+        lastError_ = e.what();
+      }
+      if ((state_ == State::Running || stepBudget_ > 0) && solver_->time() >= scene_.endTime)
+        state_ = State::Finished, stepBudget_ = 0;
+      stepping = state_ == State::Running ||
+                 (stepBudget_ > 0 && state_ != State::Finished && state_ != State::Failed);
+      state = state_;
+      error = lastError_;
+    }
+    if (stepping) {
+      try {
+        const double t0 = solver_->time();
+        solver_->step();
+        if (recorder_) recorder_->observe(*solver_);
+        ++rateSteps, rateSim += solver_->time() - t0;
+      } catch (const BlowUpError& e) {
+        std::lock_guard<std::mutex> lock(mutex_);
+        state_ = State::Failed, stepBudget_ = 0, lastError_ = e.what();
+        state = state_, error = lastError_;
+        ROS_ERROR("droplet_sph_node: %s (paused; reset or load a scene)", e.what());
+      }
+      std::lock_guard<std::mutex> lock(mutex_);
+      if (stepBudget_ > 0 && --stepBudget_ == 0 && state_ != State::Failed) state_ = State::Paused;
+      if (solver_->time() >= scene_.endTime && state_ == State::Running) {
+        state_ = State::Finished;
+        if (recorder_) {
+          recorder_->recordNow(*solver_);
+          recorder_->writeSummary(*solver_, "finished", "");
+        }
+      }
+      state = state_;
+    } else {
+      std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    }
+    const auto now = clock::now();
+    const double window = std::chrono::duration<double>(now - rateStart).count();
+    if (window >= 1.0) {
+      stepsPerS = rateSteps / window, rtf = rateSim / window;
+      rateSteps = 0, rateSim = 0.0, rateStart = now;
+    }
+    if (now - lastSnap >= snapEvery || state == State::Finished) {
+      lastSnap = now;
+      {
+        std::lock_guard<std::mutex> lock(snapMutex_);
+        snap_.stepsPerS = stepsPerS;
+        snap_.realTimeFactor = rtf;
+      }
+      takeSnapshot(state, error);
+      if (state == State::Finished && exitAtEnd_) {
+        std::this_thread::sleep_for(std::chrono::duration<double>(2.0 / publishRate_));  // let it publish
+        ROS_INFO("droplet_sph_node: finished at t = %g (exit_at_end)", solver_->time());
+        ros::shutdown();
+        return;
+      }
+    }
+  }
+}
+
+void DropletSphNode::takeSnapshot(State state, const std::string& error) {
+  Frame frame = makeFrame(*solver_);
+  const Diagnostics diag = measure(*solver_);
+  std::lock_guard<std::mutex> lock(snapMutex_);
+  snap_.frame = std::move(frame);
+  snap_.diag = diag;
+  snap_.thetaDDeg = scene_.wetting.model == WettingProps::Model::Corrected ? solver_->wetting().thetaD() * kDeg : NAN;
+  snap_.state = state;
+  snap_.dt = solver_->dt();
+  snap_.fluid = solver_->particles().nFluid;
+  snap_.massDrift = initialMass_ > 0 ? (diag.massLiquid + diag.massGas - initialMass_) / initialMass_ : 0.0;
+  snap_.lastError = error;
+  snap_.sceneText = scene_.text;
+}
+
+// ------------------------------------------------------------------ publishing
+
+void DropletSphNode::onPublish(const ros::WallTimerEvent&) {
+  Snapshot s;
+  {
+    std::lock_guard<std::mutex> lock(snapMutex_);
+    s = snap_;
+  }
+  std_msgs::Header header;
+  header.stamp = ros::Time::now();
+  header.frame_id = frameId_;
+  particlesPub_.publish(toPointCloud2(s.frame, frameId_, header.stamp));
+  ContactAngle angle;
+  angle.header = header;
+  angle.sim_time = s.diag.time;
+  angle.fit_deg = s.diag.contactAngleFitDeg;
+  angle.left_local_deg = s.diag.contactAngleLeftDeg;
+  angle.right_local_deg = s.diag.contactAngleRightDeg;
+  angle.theta_d_deg = s.thetaDDeg;
+  anglePub_.publish(angle);
+  SpreadFactor spread;
+  spread.header = header;
+  spread.sim_time = s.diag.time;
+  spread.spread_factor = s.diag.spreadFactor;
+  spread.contact_line_speed = NAN;  // the dynamic-angle issue adds the smoothed speed
+  spreadPub_.publish(spread);
+  SolverStatus status;
+  status.header = header;
+  status.state = stateName(s.state);
+  status.sim_time = s.diag.time;
+  status.step = static_cast<uint64_t>(s.diag.step);
+  status.dt = s.dt;
+  status.particles = static_cast<uint32_t>(s.frame.x.size());
+  status.fluid_particles = static_cast<uint32_t>(s.fluid);
+  status.steps_per_s = s.stepsPerS;
+  status.real_time_factor = s.realTimeFactor;
+  status.mass_drift_rel = s.massDrift;
+  status.last_error = s.lastError;
+  statusPub_.publish(status);
+}
+
+// ------------------------------------------------------------------ services
+
+bool DropletSphNode::onSetContactAngle(SetContactAngle::Request& req, SetContactAngle::Response& res) {
+  res.success = false;
+  if (!req.mode.empty() && req.mode != "static" && req.mode != "dynamic") {
+    res.message = "mode = '" + req.mode + "': allowed static, dynamic";
+  } else if (req.mode == "dynamic") {
+    res.message = "mode = dynamic: the dynamic (Kistler) law is not available yet; use static";
+  } else if (!std::isfinite(req.theta_deg) || req.theta_deg <= 0.0 || req.theta_deg >= 180.0) {
+    res.message = "theta_deg = " + std::to_string(req.theta_deg) + ": allowed range (0, 180)";
+  } else {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const Scene& scene = pendingScene_ ? *pendingScene_ : scene_;
+    if (scene.wetting.model != WettingProps::Model::Corrected) {
+      res.message = "this scene's wetting model is not 'corrected': theta_D cannot be set";
+      return true;
+    }
+    pendingTheta_ = req.theta_deg / kDeg;
+    res.success = true;
+    res.message = "theta_D = " + std::to_string(req.theta_deg) + " degrees from the next step";
+  }
+  return true;
+}
+
+bool DropletSphNode::onControl(Control::Request& req, Control::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  res.success = true;
+  const std::string& c = req.command;
+  if (c == "start" || c == "resume") {
+    if (state_ == State::Finished || state_ == State::Failed) {
+      res.success = false;
+      res.message = std::string("state is ") + stateName(state_) + ": reset or load a scene first";
+    } else {
+      state_ = State::Running, stepBudget_ = 0;
+      res.message = "running";
+    }
+  } else if (c == "pause") {
+    if (state_ == State::Running || state_ == State::Idle) state_ = State::Paused;
+    stepBudget_ = 0;
+    res.message = std::string("state ") + stateName(state_);
+  } else if (c == "step") {
+    if (req.steps < 1 || req.steps > 1000000) {
+      res.success = false;
+      res.message = "steps = " + std::to_string(req.steps) + ": allowed range [1, 1000000]";
+    } else if (state_ == State::Finished || state_ == State::Failed) {
+      res.success = false;
+      res.message = std::string("state is ") + stateName(state_) + ": reset or load a scene first";
+    } else {
+      state_ = State::Paused, stepBudget_ = req.steps;
+      res.message = "stepping " + std::to_string(req.steps) + " steps, then paused";
+    }
+  } else if (c == "reset") {
+    resetRequested_ = true, stepBudget_ = 0;
+    if (state_ == State::Finished || state_ == State::Failed) state_ = State::Paused;
+    res.message = "reset to t = 0";
+  } else {
+    res.success = false;
+    res.message = "command = '" + c + "': allowed start, pause, resume, step, reset";
+  }
+  return true;
+}
+
+bool DropletSphNode::onLoadScene(LoadScene::Request& req, LoadScene::Response& res) {
+  res.success = false;
+  if (req.path.empty() == req.yaml.empty()) {
+    res.message = "give exactly one of path or yaml";
+    return true;
+  }
+  try {
+    auto scene = std::make_unique<Scene>(req.path.empty() ? loadSceneText(req.yaml) : loadSceneFile(req.path));
+    Solver probe(*scene);  // a scene that cannot even start is refused here
+    std::lock_guard<std::mutex> lock(mutex_);
+    res.message = "loaded scene '" + scene->name + "' (" + std::to_string(probe.particles().nFluid) + " fluid particles)";
+    pendingScene_ = std::move(scene);
+    res.success = true;
+  } catch (const std::exception& e) {
+    res.message = e.what();
+  }
+  return true;
+}
+
+bool DropletSphNode::onSaveSnapshot(SaveSnapshot::Request& req, SaveSnapshot::Response& res) {
+  res.success = false;
+  if (req.path.empty()) {
+    res.message = "path is empty";
+    return true;
+  }
+  Frame frame;
+  std::string sceneText;
+  {
+    std::lock_guard<std::mutex> lock(snapMutex_);
+    frame = snap_.frame;
+    sceneText = snap_.sceneText;
+  }
+  try {
+    H5Output out(req.path, sceneText);
+    out.writeFrame(frame);
+    res.success = true;
+    res.message = "wrote " + req.path + " (t = " + std::to_string(frame.time) + ", " + std::to_string(frame.x.size()) + " particles)";
+  } catch (const std::exception& e) {
+    res.message = e.what();
+  }
+  return true;
+}
+
+}  // namespace droplet_sph

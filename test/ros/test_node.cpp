@@ -1,0 +1,198 @@
+// rostest of droplet_sph_node: topics and their rates, services, bad requests, rapid
+// calls, and the recorded bag (read back with the rosbag API).
+#include <gtest/gtest.h>
+#include <ros/ros.h>
+#include <rosbag/bag.h>
+#include <rosbag/view.h>
+#include <sensor_msgs/PointCloud2.h>
+
+#include <cmath>
+#include <fstream>
+#include <functional>
+#include <mutex>
+
+#include "droplet_sph/ContactAngle.h"
+#include "droplet_sph/Control.h"
+#include "droplet_sph/SetContactAngle.h"
+#include "droplet_sph/SolverStatus.h"
+#include "droplet_sph/SpreadFactor.h"
+
+using namespace droplet_sph;
+
+namespace {
+
+struct Latest {
+  std::mutex m;
+  SolverStatus status;
+  ContactAngle angle;
+  sensor_msgs::PointCloud2 cloud;
+  int statusCount = 0, cloudCount = 0;
+};
+Latest latest;
+
+template <class T>
+T get(T Latest::*field) {
+  std::lock_guard<std::mutex> lock(latest.m);
+  return latest.*field;
+}
+
+// Waits (spinning in the background) until pred() or the timeout.
+template <class Pred>
+bool waitFor(Pred pred, double seconds) {
+  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
+  while (ros::WallTime::now() < end) {
+    if (pred()) return true;
+    ros::WallDuration(0.02).sleep();
+  }
+  return pred();
+}
+
+bool control(const std::string& cmd, uint32_t steps = 0, std::string* msg = nullptr) {
+  Control srv;
+  srv.request.command = cmd;
+  srv.request.steps = steps;
+  EXPECT_TRUE(ros::service::call("/droplet_sph/control", srv)) << cmd;
+  if (msg) *msg = srv.response.message;
+  return srv.response.success;
+}
+
+bool setAngle(double theta, const std::string& mode = "static") {
+  SetContactAngle srv;
+  srv.request.theta_deg = theta;
+  srv.request.mode = mode;
+  EXPECT_TRUE(ros::service::call("/droplet_sph/set_contact_angle", srv));
+  return srv.response.success;
+}
+
+// Status seen after the node had time to publish a fresh one.
+SolverStatus freshStatus() {
+  const int n = get(&Latest::statusCount);
+  waitFor([&] { return get(&Latest::statusCount) >= n + 2; }, 3.0);
+  return get(&Latest::status);
+}
+
+TEST(Node, PublishesWellFormedTopicsAtTheConfiguredRate) {
+  ASSERT_TRUE(waitFor([] { return get(&Latest::cloudCount) > 0; }, 20.0)) << "no ~particles";
+  const int c0 = get(&Latest::cloudCount);
+  ros::WallDuration(3.0).sleep();
+  const double rate = (get(&Latest::cloudCount) - c0) / 3.0;
+  double expected = 20;
+  ros::param::get("~rate", expected);
+  std::cout << "measured ~particles rate " << rate << " Hz (configured " << expected << ")\n";
+  EXPECT_NEAR(rate, expected, 0.25 * expected);  // wall-clock timer; 25% for a loaded CI machine
+  const sensor_msgs::PointCloud2 c = get(&Latest::cloud);
+  const SolverStatus s = get(&Latest::status);
+  ASSERT_EQ(c.fields.size(), 8u);
+  EXPECT_EQ(c.fields[0].name, "x");
+  EXPECT_EQ(c.fields[7].name, "phase");
+  EXPECT_EQ(c.point_step, 32u);
+  EXPECT_EQ(c.width * c.height, s.particles);  // one point per particle (fluid + wall)
+  EXPECT_GT(s.fluid_particles, 1000u);
+  EXPECT_EQ(c.header.frame_id, "droplet_sph");
+}
+
+TEST(Node, PauseStepAndReset) {
+  ASSERT_TRUE(control("pause"));
+  SolverStatus a = freshStatus();
+  ros::WallDuration(0.5).sleep();
+  SolverStatus b = freshStatus();
+  EXPECT_EQ(a.step, b.step);  // paused: no sim time passes
+  EXPECT_EQ(b.state, "paused");
+  ASSERT_TRUE(control("step", 7));
+  ASSERT_TRUE(waitFor([&] { return get(&Latest::status).step == b.step + 7; }, 10.0));
+  ros::WallDuration(0.5).sleep();
+  EXPECT_EQ(freshStatus().step, b.step + 7);  // exactly 7, then paused
+  ASSERT_TRUE(control("reset"));
+  ASSERT_TRUE(waitFor([] { return get(&Latest::status).step == 0; }, 10.0));
+  EXPECT_EQ(freshStatus().sim_time, 0.0);
+  ASSERT_TRUE(control("resume"));
+  ASSERT_TRUE(waitFor([] { return get(&Latest::status).step > 10; }, 10.0));
+}
+
+TEST(Node, SetContactAngleIsAppliedAndMovesTheDrop) {
+  ASSERT_TRUE(control("reset"));
+  ASSERT_TRUE(setAngle(120.0));
+  ASSERT_TRUE(waitFor([] { return std::abs(get(&Latest::angle).theta_d_deg - 120.0) < 1e-9; }, 5.0));
+  ASSERT_TRUE(waitFor([] { return get(&Latest::status).sim_time > 0.02; }, 30.0));
+  const double start = get(&Latest::angle).fit_deg;
+  // From 90 degrees toward 120: the fitted angle must rise (measured ~5 degrees by t = 0.2).
+  EXPECT_TRUE(waitFor([&] { return get(&Latest::angle).fit_deg > start + 1.0; }, 60.0))
+      << "fit angle stayed at " << get(&Latest::angle).fit_deg << " from " << start;
+}
+
+TEST(Node, BadRequestsAreRefusedAndTheNodeKeepsRunning) {
+  std::string msg;
+  EXPECT_FALSE(setAngle(200.0));
+  EXPECT_FALSE(setAngle(std::nan("")));
+  EXPECT_FALSE(setAngle(0.0));
+  EXPECT_FALSE(setAngle(60.0, "sideways"));
+  EXPECT_FALSE(control("fly", 0, &msg));
+  EXPECT_NE(msg.find("allowed"), std::string::npos) << msg;
+  EXPECT_FALSE(control("step", 0));
+  EXPECT_TRUE(control("resume"));
+  const uint64_t before = get(&Latest::status).step;
+  EXPECT_TRUE(waitFor([&] { return get(&Latest::status).step > before; }, 10.0));
+  EXPECT_EQ(get(&Latest::status).last_error, "");
+}
+
+TEST(Node, FiveHundredRapidCallsLeaveItResponsive) {
+  const ros::WallTime t0 = ros::WallTime::now();
+  int ok = 0;
+  for (int i = 0; i < 500; ++i) ok += setAngle(i % 2 ? 60.0 : 70.0);
+  const double perCall = (ros::WallTime::now() - t0).toSec() / 500;
+  std::cout << "service round trip " << 1e3 * perCall << " ms\n";
+  EXPECT_EQ(ok, 500);
+  const int n = get(&Latest::statusCount);
+  EXPECT_TRUE(waitFor([&] { return get(&Latest::statusCount) > n + 3; }, 5.0));
+}
+
+TEST(Node, RecordedBagHoldsTheTopics) {
+  std::string path;
+  ASSERT_TRUE(ros::param::get("~bag", path));
+  ASSERT_TRUE(waitFor([&] { return std::ifstream(path).good(); }, 30.0)) << path;
+  ros::WallDuration(1.0).sleep();
+  rosbag::Bag bag(path, rosbag::bagmode::Read);
+  std::map<std::string, int> count;
+  std::map<std::string, std::string> type;
+  for (const rosbag::MessageInstance& m : rosbag::View(bag)) {
+    ++count[m.getTopic()];
+    type[m.getTopic()] = m.getDataType();
+  }
+  EXPECT_EQ(type["/droplet_sph/particles"], "sensor_msgs/PointCloud2");
+  EXPECT_EQ(type["/droplet_sph/contact_angle"], "droplet_sph/ContactAngle");
+  EXPECT_EQ(type["/droplet_sph/status"], "droplet_sph/SolverStatus");
+  EXPECT_EQ(type["/droplet_sph/spread_factor"], "droplet_sph/SpreadFactor");
+  // 5 s at 20 Hz, minus the recorder's start-up: at least 40 of each.
+  for (const char* t : {"/droplet_sph/particles", "/droplet_sph/status", "/droplet_sph/contact_angle"})
+    EXPECT_GE(count[t], 40) << t;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  testing::InitGoogleTest(&argc, argv);
+  ros::init(argc, argv, "droplet_sph_node_test");
+  ros::NodeHandle nh;
+  ros::AsyncSpinner spinner(1);
+  spinner.start();
+  const boost::function<void(const SolverStatus::ConstPtr&)> onStatus = [](const SolverStatus::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(latest.m);
+    latest.status = *m, ++latest.statusCount;
+  };
+  const boost::function<void(const ContactAngle::ConstPtr&)> onAngle = [](const ContactAngle::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(latest.m);
+    latest.angle = *m;
+  };
+  const boost::function<void(const sensor_msgs::PointCloud2::ConstPtr&)> onCloud =
+      [](const sensor_msgs::PointCloud2::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(latest.m);
+        latest.cloud = *m, ++latest.cloudCount;
+      };
+  auto s1 = nh.subscribe<SolverStatus>("/droplet_sph/status", 10, onStatus);
+  auto s2 = nh.subscribe<ContactAngle>("/droplet_sph/contact_angle", 10, onAngle);
+  auto s3 = nh.subscribe<sensor_msgs::PointCloud2>("/droplet_sph/particles", 2, onCloud);
+  ros::service::waitForService("/droplet_sph/control", 30000);
+  const int rc = RUN_ALL_TESTS();
+  ros::shutdown();
+  return rc;
+}
