@@ -15,12 +15,17 @@ missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
 done
+SUDO=""
+if (( EUID != 0 )); then SUDO="sudo"; fi
+# roslaunch resolves "localhost"; a minimal root file system may have no /etc/hosts entry.
+if ! getent hosts localhost > /dev/null; then
+  echo "setup: adding 127.0.0.1 localhost to /etc/hosts (roslaunch needs it)"
+  echo "127.0.0.1 localhost" | $SUDO tee -a /etc/hosts > /dev/null
+fi
 if (( ${#missing[@]} == 0 )); then
   echo "setup: all ${#PACKAGES[@]} packages present"
   exit 0
 fi
-SUDO=""
-if (( EUID != 0 )); then SUDO="sudo"; fi
 echo "setup: installing ${missing[*]}"
 $SUDO apt-get update -qq
 DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"
