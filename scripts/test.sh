@@ -9,6 +9,8 @@ bash scripts/setup.sh
 export PATH=/usr/bin:$PATH
 export ROS_HOME=$PWD/build/ros_home ROS_LOG_DIR=$PWD/build/ros_home/log
 mkdir -p "$ROS_LOG_DIR"
+# ROS nodes advertise 127.0.0.1: a fresh machine may not resolve its own host name.
+export ROS_HOSTNAME=127.0.0.1
 export OMP_NUM_THREADS=${OMP_NUM_THREADS:-2}
 
 bash scripts/build.sh
