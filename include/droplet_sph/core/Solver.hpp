@@ -35,6 +35,9 @@ struct StepTimings {
 class Solver {
 public:
   explicit Solver(const Scene& scene);
+  // The wetting state refers to this solver's scene: no copies.
+  Solver(const Solver&) = delete;
+  Solver& operator=(const Solver&) = delete;
 
   // Advances one time step. Throws BlowUpError if the state became invalid.
   void step();
