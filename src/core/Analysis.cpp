@@ -107,7 +107,7 @@ void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history,
   double mirror = 1.0;
   for (int side = 0; side < 4; ++side) {
     if (scene.boundary[side] != BoundaryType::Symmetry) continue;
-    const double plane = side == kLeft ? scene.xmin : side == kRight ? scene.xmax : side == kBottom ? scene.ymin : scene.ymax;
+    const double plane = scene.sideCoordinate(side);
     const double c = side == kLeft || side == kRight ? drop.center.x() : drop.center.y();
     if (std::abs(c - plane) < drop.radius) mirror *= 2.0;
   }

@@ -84,7 +84,7 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   const size_t nReal = pts.size();
   for (int side = 0; side < 4; ++side) {
     if (scene.boundary[side] != BoundaryType::Symmetry) continue;
-    const double plane = side == kLeft ? scene.xmin : side == kRight ? scene.xmax : side == kBottom ? scene.ymin : scene.ymax;
+    const double plane = scene.sideCoordinate(side);
     const size_t n = pts.size();
     for (size_t k = 0; k < n; ++k) {
       Vec2 q = pts[k];
@@ -206,6 +206,8 @@ Diagnostics measure(const Solver& solver) {
     d.capillaryNumberLiquid = scene.phases[kLiquid].mu * d.maxSpeedLiquid / scene.surfaceTension.alpha;
   }
 
+  if (scene.wetting.model == WettingProps::Model::Corrected)
+    d.thetaDDeg = solver.wetting().thetaD() * 180.0 / kPi;
   measureWetting(solver, d);
   const Body* drop = scene.drop();
   if (!drop) return d;

@@ -54,9 +54,6 @@ Recorder::Recorder(const std::string& outDir, const Scene& scene)
 }
 
 void Recorder::observe(const Solver& solver) {
-  thetaDDeg_ = solver.scene().wetting.model == WettingProps::Model::Corrected
-                   ? solver.wetting().thetaD() * 180.0 / kPi
-                   : NAN;
   const double t = solver.time();
   // A small slack so that an output time hit by round-off is not missed.
   const double slack = 1e-9 * std::max(1.0, t);
@@ -71,9 +68,6 @@ void Recorder::observe(const Solver& solver) {
 }
 
 void Recorder::recordNow(const Solver& solver) {
-  thetaDDeg_ = solver.scene().wetting.model == WettingProps::Model::Corrected
-                   ? solver.wetting().thetaD() * 180.0 / kPi
-                   : NAN;
   if (solver.time() != lastRowTime_) writeRow(measure(solver));
   if (writeFrames_ && solver.time() != lastFrameTime_) writeFrame(solver);
 }
@@ -108,7 +102,7 @@ void Recorder::writeRow(const Diagnostics& d) {
                            {"contact_angle_local_deg", d.contactAngleLocalDeg},
                            {"contact_angle_left_deg", d.contactAngleLeftDeg},
                            {"contact_angle_right_deg", d.contactAngleRightDeg},
-                           {"theta_d_deg", thetaDDeg_},
+                           {"theta_d_deg", d.thetaDDeg},
                            {"spread_factor", d.spreadFactor},
                            {"spread_radius", d.spreadRadius},
                            {"drop_height", d.dropHeight},

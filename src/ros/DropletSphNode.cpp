@@ -172,7 +172,6 @@ void DropletSphNode::takeSnapshot(State state, const std::string& error) {
   std::lock_guard<std::mutex> lock(snapMutex_);
   snap_.frame = std::move(frame);
   snap_.diag = diag;
-  snap_.thetaDDeg = scene_.wetting.model == WettingProps::Model::Corrected ? solver_->wetting().thetaD() * kDeg : NAN;
   snap_.state = state;
   snap_.dt = solver_->dt();
   snap_.fluid = solver_->particles().nFluid;
@@ -199,7 +198,7 @@ void DropletSphNode::onPublish(const ros::WallTimerEvent&) {
   angle.fit_deg = s.diag.contactAngleFitDeg;
   angle.left_local_deg = s.diag.contactAngleLeftDeg;
   angle.right_local_deg = s.diag.contactAngleRightDeg;
-  angle.theta_d_deg = s.thetaDDeg;
+  angle.theta_d_deg = s.diag.thetaDDeg;
   anglePub_.publish(angle);
   SpreadFactor spread;
   spread.header = header;

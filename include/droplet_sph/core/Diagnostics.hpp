@@ -38,6 +38,7 @@ struct Diagnostics {
   double contactAngleFitDeg = NAN;   // (a) circle fit to the interface above the wall band
   double contactAngleLocalDeg = NAN; // (b) line fit near the triple point, mean of the lines
   double contactAngleLeftDeg = NAN, contactAngleRightDeg = NAN;  // (b) per line (low / high s)
+  double thetaDDeg = NAN;            // theta_D the corrected model applies (NaN for other models)
   double spreadFactor = NAN;         // contact-line diameter / initial drop diameter
   double spreadRadius = NAN;         // half the contact-line diameter
   double dropHeight = NAN;           // highest interface point above the wall

@@ -42,7 +42,6 @@ private:
   double rowInterval_, frameInterval_;
   bool writeFrames_;
   bool hasDrop_, surfaceTension_, contactDiagnostics_;
-  double thetaDDeg_ = 0.0;
   std::vector<Diagnostics> history_;  // every timeseries row, for the end-of-run metrics
   bool haveInitial_ = false;
   Diagnostics initial_;

@@ -122,6 +122,10 @@ struct Scene {
       if (b.phase == kLiquid && b.shape == Body::Shape::Circle) return &b;
     return nullptr;
   }
+  // Coordinate of a side's line: x for left/right, y for bottom/top.
+  double sideCoordinate(int side) const {
+    return side == kLeft ? xmin : side == kRight ? xmax : side == kBottom ? ymin : ymax;
+  }
   bool isWall(int side) const {
     return boundary[side] == BoundaryType::NoSlip || boundary[side] == BoundaryType::FreeSlip;
   }

@@ -37,7 +37,6 @@ private:
   struct Snapshot {
     Frame frame;
     Diagnostics diag;
-    double thetaDDeg = NAN;
     State state = State::Idle;
     double dt = 0.0, stepsPerS = 0.0, realTimeFactor = 0.0, massDrift = 0.0;
     size_t fluid = 0;
