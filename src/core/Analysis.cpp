@@ -76,6 +76,30 @@ Cap exactCap(double area, double theta) {
   return {R, R * std::sin(theta), R * (1 - std::cos(theta))};
 }
 
+double maxSpreadEq15(double We, double Re, double theta, bool thinFilm) {
+  const double pi = kPi, num = pi / 8 * We + pi, wetting = 1.0 - std::cos(theta);
+  // residual(D) = D (surface + viscous terms) - (kinetic + surface energy before impact)
+  auto residual = [&](double D) {
+    double viscous;
+    if (thinFilm) {
+      viscous = 8 * We / Re * D * D * D;
+    } else {
+      const double q = 2.4 * pi * pi / (16 * std::sqrt(2.0)) / (D * D * std::sqrt(Re)) +
+                       0.25 * std::pow(2.4, 3) / std::sqrt(8.0) / std::pow(Re, 1.5) -
+                       pi / 8 * 2.4 * 2.4 / (D * Re);
+      viscous = pi / 32 * We / Re / q;
+    }
+    return D * (wetting + viscous) - num;
+  };
+  double lo = 1.0, hi = 30.0;
+  if (!(residual(lo) < 0 && residual(hi) > 0)) return std::numeric_limits<double>::quiet_NaN();
+  for (int it = 0; it < 200 && hi - lo > 1e-12; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (residual(mid) < 0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
 double targetContactAngle(const Scene& scene) {
   switch (scene.wetting.model) {
     case WettingProps::Model::Corrected: return scene.wetting.thetaDeg * kPi / 180.0;
@@ -136,6 +160,31 @@ void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history,
   for (const Diagnostics& d : history)
     for (double v : d.wallShear) peak = std::max(peak, std::abs(v));
   m.push_back({"peak_wall_shear", peak});
+
+  // Impact (method.md 5): the largest spread over the run, when, and the first contact.
+  double maxSpread = std::numeric_limits<double>::quiet_NaN(), tMax = maxSpread, tImpact = maxSpread;
+  for (const Diagnostics& d : history) {
+    if (!std::isfinite(d.spreadFactor)) continue;
+    if (!std::isfinite(tImpact)) tImpact = d.time;
+    if (!(d.spreadFactor <= maxSpread)) maxSpread = d.spreadFactor, tMax = d.time;
+  }
+  size_t detached = 0;
+  for (const Diagnostics& d : history) detached = std::max(detached, d.detachedLiquid);
+  m.push_back({"max_detached_liquid", double(detached)});
+  m.push_back({"max_spread_factor", maxSpread});
+  m.push_back({"time_of_max_spread", tMax});
+  m.push_back({"time_of_impact", tImpact});
+  const double U = drop.velocity.norm();
+  if (U > 0) {
+    const PhaseProps& liquid = scene.phases[kLiquid];
+    const double D0 = 2 * drop.radius;
+    const double We = liquid.rho0 * U * U * D0 / scene.surfaceTension.alpha;
+    const double Re = liquid.mu > 0 ? liquid.rho0 * U * D0 / liquid.mu : std::numeric_limits<double>::infinity();
+    m.push_back({"weber_number", We});
+    m.push_back({"reynolds_number", Re});
+    m.push_back({"max_spread_factor_eq15_thin_film", maxSpreadEq15(We, Re, theta, true)});
+    m.push_back({"max_spread_factor_eq15_thick_film", maxSpreadEq15(We, Re, theta, false)});
+  }
 }
 }  // namespace
 

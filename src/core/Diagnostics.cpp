@@ -50,19 +50,14 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   const double dx = scene.dx, band = 1.5 * solver.kernel().support();
 
   // The wetted wall: most liquid in the first fluid layer.
-  int best = -1;
-  size_t bestCount = 0;
-  for (size_t k = 0; k < walls.size(); ++k) {
-    size_t n = 0;
-    for (size_t i = 0; i < ps.nFluid; ++i)
-      n += ps.phase[i] == kLiquid && walls[k].height(ps.r[i]) < dx;
-    if (n > bestCount) bestCount = n, best = static_cast<int>(k);
-  }
+  std::vector<FirstLayer> layers;
+  const std::vector<ContactLine> all = findContactLines(ps, walls, dx, &layers);
+  const int best = wettedWall(layers);
   if (best < 0) return;
   const WallSide& w = walls[best];
   d.wettedWall = best;
   std::vector<ContactLine> lines;
-  for (const ContactLine& cl : findContactLines(ps, walls, dx))
+  for (const ContactLine& cl : all)
     if (cl.wall == best) lines.push_back(cl);
   if (lines.empty()) return;
   // Along-wall extent of the domain, to tell real lines from mirrored ones.
@@ -139,19 +134,9 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   }
   if (nLocal > 0) d.contactAngleLocalDeg = sumLocal / nLocal;
 
-  // Spread: the extent of the contact lines along the wall; a single line whose liquid
-  // side ends at a symmetry plane is a half drop, mirrored there.
-  double sMin = lines[0].s, sMax = lines[0].s;
-  for (const ContactLine& cl : lines) sMin = std::min(sMin, cl.s), sMax = std::max(sMax, cl.s);
-  if (lines.size() == 1) {
-    const bool liquidLow = lines[0].towardGas.dot(w.tangent) > 0;
-    const int endSide = alongX ? (liquidLow ? kLeft : kRight) : (liquidLow ? kBottom : kTop);
-    if (scene.boundary[endSide] == BoundaryType::Symmetry) {
-      const double plane = liquidLow ? sLo : sHi;
-      sMin = std::min(lines[0].s, 2 * plane - lines[0].s);
-      sMax = std::max(lines[0].s, 2 * plane - lines[0].s);
-    }
-  }
+  // Spread: the extent of the contact lines along the wall (a half drop mirrored).
+  double sMin = 0, sMax = 0;
+  baseExtent(scene, walls, best, lines, sMin, sMax);
   if (sMax > sMin) {
     d.spreadRadius = 0.5 * (sMax - sMin);
     d.spreadFactor = (sMax - sMin) / (2 * drop->radius);
@@ -198,6 +183,19 @@ Diagnostics measure(const Solver& solver) {
     d.maxSpeed = std::max(d.maxSpeed, ps.v[i].norm());
     if (liquid) d.maxSpeedLiquid = std::max(d.maxSpeedLiquid, ps.v[i].norm());
   }
+  // Liquid particles cut off from the liquid: no liquid neighbour (ghost images count)
+  // within 2 dx, so surrounded by gas or wall.
+  if (scene.phases[kGas].present) {
+    const PairList& pl = solver.pairs();
+    const double r2 = 4.0 * scene.dx * scene.dx;
+    for (size_t i = 0; i < ps.nFluid; ++i) {
+      if (ps.phase[i] != kLiquid) continue;
+      bool joined = false;
+      for (uint32_t k = pl.start[i]; k < pl.start[i + 1] && !joined; ++k)
+        joined = ps.phase[pl.j[k]] == kLiquid && pl.dx[k] * pl.dx[k] + pl.dy[k] * pl.dy[k] < r2;
+      d.detachedLiquid += !joined;
+    }
+  }
   if (scene.phases[kLiquid].present) d.liquidArea = d.massLiquid / scene.phases[kLiquid].rho0;
   d.wallPenetrations = solver.wallPenetrations();
   d.interfaceParticles = solver.interfaceParticles();
@@ -208,6 +206,10 @@ Diagnostics measure(const Solver& solver) {
 
   if (scene.wetting.model == WettingProps::Model::Corrected)
     d.thetaDDeg = solver.wetting().thetaD() * 180.0 / kPi;
+  if (scene.wetting.model != WettingProps::Model::None) {
+    d.contactLineSpeed = solver.wetting().lineSpeed();
+    d.contactLineCapillaryNumber = solver.wetting().lineCapillaryNumber();
+  }
   measureWetting(solver, d);
   const Body* drop = scene.drop();
   if (!drop) return d;

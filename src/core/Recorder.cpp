@@ -50,6 +50,12 @@ Recorder::Recorder(const std::string& outDir, const Scene& scene)
   std::error_code ec;
   std::filesystem::create_directories(outDir, ec);
   if (ec) throw std::runtime_error("cannot create output folder '" + outDir + "': " + ec.message());
+  if (const Body* drop = scene.drop()) {
+    const PhaseProps& liquid = scene.phases[kLiquid];
+    const double D0 = 2 * drop->radius, U = drop->velocity.norm();
+    viscousTimeScale_ = 4 * liquid.mu / (liquid.rho0 * D0 * D0);
+    inertialTimeScale_ = U > 0 ? U / D0 : NAN;
+  }
   h5_ = std::make_unique<H5Output>(outDir + "/run.h5", scene.text);
 }
 
@@ -90,7 +96,8 @@ void Recorder::writeRow(const Diagnostics& d) {
                          {"momentum_y", d.momentum.y()},
                          {"max_density_dev", d.maxDensityDev},
                          {"max_speed", d.maxSpeed},
-                         {"wall_penetrations", double(d.wallPenetrations)}};
+                         {"wall_penetrations", double(d.wallPenetrations)},
+                         {"detached_liquid", double(d.detachedLiquid)}};
   if (hasDrop_) {
     row.insert(row.end(), {{"liquid_com_x", d.liquidCentreOfMass.x()},
                            {"liquid_com_y", d.liquidCentreOfMass.y()},
@@ -98,6 +105,7 @@ void Recorder::writeRow(const Diagnostics& d) {
                            {"pressure_jump", d.pressureJump}});
   }
   if (contactDiagnostics_) {
+    if (std::isnan(impactTime_) && std::isfinite(d.spreadFactor)) impactTime_ = d.time;
     row.insert(row.end(), {{"contact_angle_fit_deg", d.contactAngleFitDeg},
                            {"contact_angle_local_deg", d.contactAngleLocalDeg},
                            {"contact_angle_left_deg", d.contactAngleLeftDeg},
@@ -107,6 +115,12 @@ void Recorder::writeRow(const Diagnostics& d) {
                            {"spread_radius", d.spreadRadius},
                            {"drop_height", d.dropHeight},
                            {"contact_lines", double(d.contactLines)},
+                           {"contact_line_speed", d.contactLineSpeed},
+                           {"contact_line_ca", d.contactLineCapillaryNumber},
+                           // Time since the first contact, as the impact literature plots it:
+                           // 4 mu t / (rho D0^2) and t U / D0 (NaN before contact / for U = 0).
+                           {"time_viscous", viscousTimeScale_ * (d.time - impactTime_)},
+                           {"time_inertial", inertialTimeScale_ * (d.time - impactTime_)},
                            {"normal_deviation_deg", d.maxNormalDeviationDeg}});
     for (int b = 0; b < kWallShearBins; ++b) {
       char name[32];
@@ -185,7 +199,8 @@ void Recorder::writeSummary(const Solver& solver, const std::string& status, con
   j << "    \"mass_drift_rel\": " << jsonNumber(massDrift) << ",\n";
   j << "    \"max_density_dev\": " << jsonNumber(d.maxDensityDev) << ",\n";
   j << "    \"max_speed\": " << jsonNumber(d.maxSpeed) << ",\n";
-  j << "    \"wall_penetrations\": " << d.wallPenetrations << "\n";
+  j << "    \"wall_penetrations\": " << d.wallPenetrations << ",\n";
+  j << "    \"detached_liquid\": " << d.detachedLiquid << "\n";
   j << "  }\n}\n";
   const std::string path = outDir_ + "/summary.json", tmp = path + ".tmp";
   {

@@ -353,11 +353,20 @@ Scene buildScene(const YAML::Node& root) {
     if (three && std::abs(wp.alphaSG - wp.alphaSL) > s.surfaceTension.alpha)
       fail(w.key("alpha_sl"), w.child("alpha_sl"),
            "Young's law needs |alpha_sg - alpha_sl| <= alpha_lg = " + num(s.surfaceTension.alpha));
-    wp.thetaDeg = w.number("theta_deg", corrected ? std::nullopt : std::optional<double>(90.0), 0, 180, true, true);
+    const std::string law = w.text("angle_law", std::string("static"), {"static", "kistler"});
+    wp.law = law == "kistler" ? WettingProps::AngleLaw::Kistler : WettingProps::AngleLaw::Static;
+    if (wp.law == WettingProps::AngleLaw::Kistler && !corrected)
+      fail(w.key("angle_law"), w.child("angle_law"), "the dynamic (kistler) law needs model: corrected");
+    const bool kistler = wp.law == WettingProps::AngleLaw::Kistler;
+    wp.thetaEDeg = w.number("theta_e_deg", kistler ? std::nullopt : std::optional<double>(90.0), 0, 180, true, true);
+    // Under the dynamic law theta_D starts at theta_e (the line is at rest).
+    wp.thetaDeg = w.number("theta_deg", corrected && !kistler ? std::nullopt : std::optional<double>(kistler ? wp.thetaEDeg : 90.0),
+                           0, 180, true, true);
     wp.normalCorrection = w.flag("normal_correction", true);
     wp.gradCCorrection = w.flag("gradc_correction", true);
     wp.contactLayers = static_cast<int>(w.number("contact_layers", 2.0, 1, 4));
     wp.contactWidth = w.number("contact_width", 1.0, 0.5, 10);
+    wp.speedWindow = w.number("speed_window", 0.0, 0, kInf);  // 0: 2% of time.end
     const std::string ws = w.text("wall_stress", std::string("mirror"), {"mirror", "zero", "colour"});
     wp.wallStress = ws == "zero" ? WettingProps::WallStress::Zero
                     : ws == "colour" ? WettingProps::WallStress::Colour

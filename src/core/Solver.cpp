@@ -132,7 +132,16 @@ void Solver::setContactAngle(double theta) {
   if (!(theta > 0.0 && theta < kPi))
     throw std::invalid_argument("theta_D = " + std::to_string(theta * 180 / kPi) +
                                 " degrees: allowed range (0, 180)");
-  wetting_.setThetaD(theta);
+  wetting_.setStatic(theta);
+}
+
+void Solver::setDynamicContactAngle(double thetaE) {
+  if (scene_.wetting.model != WettingProps::Model::Corrected)
+    throw std::invalid_argument("the dynamic law needs the corrected wetting model; this scene's is not");
+  if (!(thetaE > 0.0 && thetaE < kPi))
+    throw std::invalid_argument("theta_e = " + std::to_string(thetaE * 180 / kPi) +
+                                " degrees: allowed range (0, 180)");
+  wetting_.setKistler(thetaE);
 }
 
 // ------------------------------------------------------------------ integration
@@ -158,6 +167,7 @@ void Solver::step() {
   const double dt = dt_;
   kick(0.5 * dt);
   drift(dt);
+  time_ += dt;  // the positions are now those of the new time
   applyDomainMaps();
   checkState();
   lap(timings_.integrate);
@@ -166,7 +176,6 @@ void Solver::step() {
   evaluateForces();
   lap = Lap();
   kick(0.5 * dt);
-  time_ += dt;
   ++steps_;
   lap(timings_.integrate);
   dt_ = chooseTimeStep();
@@ -246,7 +255,7 @@ void Solver::checkState() const {
     else if (r.y() > s.ymax + out) what = "left the domain through the top";
     if (what.empty()) continue;
     std::ostringstream msg;
-    msg << "blow-up at step " << steps_ + 1 << ", t = " << time_ + dt_ << ": particle " << ps_.id[i] << " ("
+    msg << "blow-up at step " << steps_ + 1 << ", t = " << time_ << ": particle " << ps_.id[i] << " ("
         << phaseName(ps_.phase[i]) << ") at (" << r.x() << ", " << r.y() << ") v = (" << v.x() << ", "
         << v.y() << ") " << what;
     throw BlowUpError(msg.str());
@@ -385,7 +394,7 @@ void Solver::computeSurfaceTension() {
   if (!scene_.surfaceTension.on) return;
   const WettingProps& wp = scene_.wetting;
   const bool corrected = wp.model == WettingProps::Model::Corrected;
-  if (corrected) wetting_.update(ps_);
+  if (wp.model != WettingProps::Model::None) wetting_.update(ps_, time_);
   // Walls carry their own tensor in the three-phase model (Pi^sl + Pi^sg) and, as an
   // option, from their temporary colour in the corrected one; otherwise Pi_wall = 0.
   const bool wallRows = wp.model == WettingProps::Model::ThreePhase ||

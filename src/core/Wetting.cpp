@@ -25,9 +25,9 @@ std::vector<WallSide> wallSides(const Scene& scene) {
 }
 
 std::vector<ContactLine> findContactLines(const ParticleSet& ps, const std::vector<WallSide>& walls,
-                                          double dx, std::vector<int>* majority) {
+                                          double dx, std::vector<FirstLayer>* layers) {
   std::vector<ContactLine> lines;
-  if (majority) majority->assign(walls.size(), kGas);
+  if (layers) layers->assign(walls.size(), FirstLayer{});
   struct Entry {
     double s;
     int phase;
@@ -63,13 +63,54 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const std::vect
       cl.towardGas = a.phase == kLiquid ? w.tangent : Vec2(-w.tangent);
       lines.push_back(cl);
     }
-    if (majority) (*majority)[k] = 2 * liquid > layer.size() ? kLiquid : kGas;
+    if (layers) (*layers)[k] = {liquid, layer.size()};
   }
   return lines;
 }
 
+int wettedWall(const std::vector<FirstLayer>& layers) {
+  int best = -1;
+  for (size_t k = 0; k < layers.size(); ++k)
+    if (layers[k].liquid > 0 && (best < 0 || layers[k].liquid > layers[best].liquid)) best = static_cast<int>(k);
+  return best;
+}
+
+bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
+                const std::vector<ContactLine>& lines, double& sMin, double& sMax) {
+  const WallSide& w = walls[k];
+  int n = 0;
+  const ContactLine* only = nullptr;
+  for (const ContactLine& cl : lines) {
+    if (cl.wall != k) continue;
+    if (n++ == 0) sMin = sMax = cl.s;
+    sMin = std::min(sMin, cl.s), sMax = std::max(sMax, cl.s);
+    only = &cl;
+  }
+  if (n == 1) {
+    const bool alongX = w.side == kBottom || w.side == kTop;
+    const bool liquidLow = only->towardGas.dot(w.tangent) > 0;
+    const int endSide = alongX ? (liquidLow ? kLeft : kRight) : (liquidLow ? kBottom : kTop);
+    if (scene.boundary[endSide] == BoundaryType::Symmetry) {
+      const double plane = scene.sideCoordinate(endSide);
+      sMin = std::min(only->s, 2 * plane - only->s);
+      sMax = std::max(only->s, 2 * plane - only->s);
+    }
+  }
+  return n > 0 && sMax > sMin;
+}
+
 Wetting::Wetting(const Scene& scene)
-    : scene_(scene), walls_(wallSides(scene)), theta_(scene.wetting.thetaDeg * kPi / 180.0) {}
+    : scene_(scene),
+      walls_(wallSides(scene)),
+      law_(scene.wetting.law),
+      theta_(scene.wetting.thetaDeg * kPi / 180.0),
+      thetaE_(scene.wetting.law == WettingProps::AngleLaw::Kistler ? scene.wetting.thetaEDeg * kPi / 180.0 : NAN),
+      speed_(scene.wetting.speedWindow > 0 ? scene.wetting.speedWindow : 0.02 * scene.endTime),
+      lineSpeed_(NAN) {}
+
+double Wetting::lineCapillaryNumber() const {
+  return scene_.phases[kLiquid].mu * lineSpeed_ / scene_.surfaceTension.alpha;
+}
 
 namespace {
 // The contact line on wall k nearest to s along the wall, or nullptr.
@@ -81,9 +122,21 @@ const ContactLine* nearestLine(const std::vector<ContactLine>& lines, int k, dou
 }
 }  // namespace
 
-void Wetting::update(ParticleSet& ps) {
+void Wetting::update(ParticleSet& ps, double time) {
   const WettingProps& wp = scene_.wetting;
-  lines_ = findContactLines(ps, walls_, scene_.dx, &majority_);
+  lines_ = findContactLines(ps, walls_, scene_.dx, &layers_);
+  // Contact-line speed from the base half-width of the wetted wall; the filter restarts
+  // whenever the drop leaves the walls (or has not touched yet).
+  const int k = wettedWall(layers_);
+  double sMin = 0, sMax = 0;
+  if (k >= 0 && baseExtent(scene_, walls_, k, lines_, sMin, sMax)) {
+    speed_.add(time, 0.5 * (sMax - sMin));
+    lineSpeed_ = speed_.slope();
+  } else {
+    speed_.reset();
+    lineSpeed_ = NAN;
+  }
+  if (law_ == WettingProps::AngleLaw::Kistler) theta_ = kistlerAngle(lineCapillaryNumber(), thetaE_);
   if (wp.model != WettingProps::Model::Corrected || !wp.gradCCorrection) return;
   // Eq. 13 as a half-plane test: a wall particle is liquid if it lies on the liquid side of
   // the extended profile through the nearest triple point of its wall; with no triple point
@@ -98,7 +151,7 @@ void Wetting::update(ParticleSet& ps) {
     if (k < 0) continue;
     const ContactLine* cl = nearestLine(lines_, k, walls_[k].s(ps.r[i]));
     if (!cl) {
-      ps.colour[i] = majority_[k];
+      ps.colour[i] = layers_[k].majority();
       continue;
     }
     const Vec2 n = cl->normal(walls_[k], theta_);

@@ -96,16 +96,27 @@ void DropletSphNode::solverLoop() {
           resetRequested_ = true;
         }
         if (resetRequested_) {
+          resetRequested_ = false;  // first: a failure below must not retry every loop
+          // The run so far keeps its record; the new one records to the next folder.
+          if (recorder_ && state_ != State::Finished && state_ != State::Failed) {
+            recorder_->recordNow(*solver_);
+            recorder_->writeSummary(*solver_, "reset", "");
+          }
           solver_ = std::make_unique<Solver>(scene_);
           initialMass_ = totalMass(*solver_);
-          resetRequested_ = false;
+          if (recorder_) {
+            recorder_.reset();  // if the next folder cannot be opened, recording stops (last_error)
+            recorder_ = std::make_unique<Recorder>(outputDir_ + "/reset_" + std::to_string(++resets_), scene_);
+            recorder_->observe(*solver_);
+          }
           if (state_ == State::Finished || state_ == State::Failed) state_ = State::Paused;
           lastError_.clear();
           lastSnap = clock::time_point{};  // publish the reset state at once
         }
-        if (pendingTheta_) {
-          solver_->setContactAngle(*pendingTheta_);
-          pendingTheta_.reset();
+        if (pendingAngle_) {
+          if (pendingAngle_->dynamic) solver_->setDynamicContactAngle(pendingAngle_->theta);
+          else solver_->setContactAngle(pendingAngle_->theta);
+          pendingAngle_.reset();
         }
       } catch (const std::exception& e) {
         lastError_ = e.what();
@@ -127,6 +138,14 @@ void DropletSphNode::solverLoop() {
         std::lock_guard<std::mutex> lock(mutex_);
         state_ = State::Failed, stepBudget_ = 0, lastError_ = e.what();
         state = state_, error = lastError_;
+        if (recorder_) {  // the last (bad) state and the reason stay on disk
+          try {
+            recorder_->recordNow(*solver_);
+            recorder_->writeSummary(*solver_, "failed", e.what());
+          } catch (const std::exception& io) {
+            ROS_ERROR("droplet_sph_node: could not record the failed run: %s", io.what());
+          }
+        }
         ROS_ERROR("droplet_sph_node: %s (paused; reset or load a scene)", e.what());
       }
       std::lock_guard<std::mutex> lock(mutex_);
@@ -204,7 +223,7 @@ void DropletSphNode::onPublish(const ros::WallTimerEvent&) {
   spread.header = header;
   spread.sim_time = s.diag.time;
   spread.spread_factor = s.diag.spreadFactor;
-  spread.contact_line_speed = NAN;  // the dynamic-angle issue adds the smoothed speed
+  spread.contact_line_speed = s.diag.contactLineSpeed;
   spreadPub_.publish(spread);
   SolverStatus status;
   status.header = header;
@@ -227,9 +246,11 @@ bool DropletSphNode::onSetContactAngle(SetContactAngle::Request& req, SetContact
   res.success = false;
   if (!req.mode.empty() && req.mode != "static" && req.mode != "dynamic") {
     res.message = "mode = '" + req.mode + "': allowed static, dynamic";
-  } else if (req.mode == "dynamic") {
-    res.message = "mode = dynamic: the dynamic (Kistler) law is not available yet; use static";
-  } else if (!std::isfinite(req.theta_deg) || req.theta_deg <= 0.0 || req.theta_deg >= 180.0) {
+  } else if (req.mode == "dynamic" &&
+             (!std::isfinite(req.theta_e_deg) || req.theta_e_deg <= 0.0 || req.theta_e_deg >= 180.0)) {
+    res.message = "theta_e_deg = " + std::to_string(req.theta_e_deg) + ": allowed range (0, 180)";
+  } else if (req.mode != "dynamic" &&
+             (!std::isfinite(req.theta_deg) || req.theta_deg <= 0.0 || req.theta_deg >= 180.0)) {
     res.message = "theta_deg = " + std::to_string(req.theta_deg) + ": allowed range (0, 180)";
   } else {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -238,9 +259,12 @@ bool DropletSphNode::onSetContactAngle(SetContactAngle::Request& req, SetContact
       res.message = "this scene's wetting model is not 'corrected': theta_D cannot be set";
       return true;
     }
-    pendingTheta_ = req.theta_deg / kDeg;
+    const bool dynamic = req.mode == "dynamic";
+    pendingAngle_ = AngleChange{dynamic, (dynamic ? req.theta_e_deg : req.theta_deg) / kDeg};
     res.success = true;
-    res.message = "theta_D = " + std::to_string(req.theta_deg) + " degrees from the next step";
+    res.message = dynamic ? "theta_D by Kistler's law around theta_e = " + std::to_string(req.theta_e_deg) +
+                                " degrees from the next step"
+                          : "theta_D = " + std::to_string(req.theta_deg) + " degrees from the next step";
   }
   return true;
 }

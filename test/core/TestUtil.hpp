@@ -18,8 +18,9 @@ inline void runTo(Solver& s, double t) {
 }
 
 // Runs a scene to its end, recording diagnostics at its output interval, and returns
-// the case metrics (as summary.json would hold them) by name.
-inline std::map<std::string, double> runCaseMetrics(const Scene& scene, Solver** keep = nullptr) {
+// the case metrics (as summary.json would hold them) by name; `historyOut` gets the rows.
+inline std::map<std::string, double> runCaseMetrics(const Scene& scene, Solver** keep = nullptr,
+                                                    std::vector<Diagnostics>* historyOut = nullptr) {
   static thread_local std::unique_ptr<Solver> last;
   last = std::make_unique<Solver>(scene);
   Solver& s = *last;
@@ -35,6 +36,7 @@ inline std::map<std::string, double> runCaseMetrics(const Scene& scene, Solver**
   if (keep) *keep = &s;
   std::map<std::string, double> m;
   for (const auto& [k, v] : caseMetrics(scene, history)) m[k] = v;
+  if (historyOut) *historyOut = std::move(history);
   return m;
 }
 

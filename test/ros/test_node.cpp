@@ -25,6 +25,7 @@ struct Latest {
   std::mutex m;
   SolverStatus status;
   ContactAngle angle;
+  SpreadFactor spread;
   sensor_msgs::PointCloud2 cloud;
   int statusCount = 0, cloudCount = 0;
 };
@@ -56,10 +57,11 @@ bool control(const std::string& cmd, uint32_t steps = 0, std::string* msg = null
   return srv.response.success;
 }
 
-bool setAngle(double theta, const std::string& mode = "static") {
+bool setAngle(double theta, const std::string& mode = "static", double thetaE = 0.0) {
   SetContactAngle srv;
   srv.request.theta_deg = theta;
   srv.request.mode = mode;
+  srv.request.theta_e_deg = thetaE;
   EXPECT_TRUE(ros::service::call("/droplet_sph/set_contact_angle", srv));
   return srv.response.success;
 }
@@ -118,6 +120,25 @@ TEST(Node, SetContactAngleIsAppliedAndMovesTheDrop) {
   // From 90 degrees toward 120: the fitted angle must rise (measured ~5 degrees by t = 0.2).
   EXPECT_TRUE(waitFor([&] { return get(&Latest::angle).fit_deg > start + 1.0; }, 60.0))
       << "fit angle stayed at " << get(&Latest::angle).fit_deg << " from " << start;
+}
+
+TEST(Node, DynamicModeAppliesKistlersLaw) {
+  ASSERT_TRUE(control("resume"));
+  ASSERT_TRUE(setAngle(0.0, "dynamic", 75.0));  // theta_deg is unused in dynamic mode
+  // Kistler's law gives theta_e while the line rests or recedes and more while it
+  // advances; the default scene's line moves at ~0.05 at most (Ca = mu U / alpha < 0.01),
+  // which keeps theta_D below ~85 degrees.
+  ASSERT_TRUE(waitFor([] { return std::abs(get(&Latest::angle).theta_d_deg - 90.0) > 1.0; }, 5.0));
+  for (int k = 0; k < 10; ++k) {
+    const double theta = get(&Latest::angle).theta_d_deg;
+    EXPECT_GE(theta, 75.0 - 1e-9);
+    EXPECT_LT(theta, 85.0);
+    ros::WallDuration(0.1).sleep();
+  }
+  EXPECT_TRUE(std::isfinite(get(&Latest::spread).contact_line_speed));
+  EXPECT_FALSE(setAngle(60.0, "dynamic", 180.0));  // theta_e out of range
+  ASSERT_TRUE(setAngle(90.0));                       // back to a fixed angle
+  EXPECT_TRUE(waitFor([] { return std::abs(get(&Latest::angle).theta_d_deg - 90.0) < 1e-9; }, 5.0));
 }
 
 TEST(Node, BadRequestsAreRefusedAndTheNodeKeepsRunning) {
@@ -183,6 +204,10 @@ int main(int argc, char** argv) {
     std::lock_guard<std::mutex> lock(latest.m);
     latest.angle = *m;
   };
+  const boost::function<void(const SpreadFactor::ConstPtr&)> onSpread = [](const SpreadFactor::ConstPtr& m) {
+    std::lock_guard<std::mutex> lock(latest.m);
+    latest.spread = *m;
+  };
   const boost::function<void(const sensor_msgs::PointCloud2::ConstPtr&)> onCloud =
       [](const sensor_msgs::PointCloud2::ConstPtr& m) {
         std::lock_guard<std::mutex> lock(latest.m);
@@ -191,6 +216,7 @@ int main(int argc, char** argv) {
   auto s1 = nh.subscribe<SolverStatus>("/droplet_sph/status", 10, onStatus);
   auto s2 = nh.subscribe<ContactAngle>("/droplet_sph/contact_angle", 10, onAngle);
   auto s3 = nh.subscribe<sensor_msgs::PointCloud2>("/droplet_sph/particles", 2, onCloud);
+  auto s4 = nh.subscribe<SpreadFactor>("/droplet_sph/spread_factor", 10, onSpread);
   ros::service::waitForService("/droplet_sph/control", 30000);
   const int rc = RUN_ALL_TESTS();
   ros::shutdown();

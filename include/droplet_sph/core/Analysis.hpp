@@ -42,6 +42,13 @@ struct Cap {
 };
 Cap exactCap(double area, double theta);
 
+// Paper eq. 15 (Farrokhpanah's 2D energy balance after Mao et al.): the maximum spread
+// D_max/D0 of a drop impacting at Weber number We = rho U^2 D0 / alpha and Reynolds number
+// Re = rho U D0 / mu with contact angle theta (radians), for a spreading film thinner
+// (thinFilm: h* < delta, the viscous boundary layer delta = 2.4 D0 / sqrt(2 Re) fills it)
+// or thicker than the boundary layer. Solved by bisection on [1, 30]; NaN without a root.
+double maxSpreadEq15(double We, double Re, double theta, bool thinFilm);
+
 // The angle the scene's wetting model should produce (radians): theta_D for the corrected
 // model, Young's angle for the three-phase one; NaN without a wetting model.
 double targetContactAngle(const Scene& scene);

@@ -21,6 +21,7 @@ struct Diagnostics {
   double maxSpeed = 0.0;
   double maxSpeedLiquid = 0.0;
   size_t wallPenetrations = 0;
+  size_t detachedLiquid = 0;         // liquid particles with no liquid neighbour within 2 dx
 
   // The drop (the scene's first liquid circle; NaN where the scene has none).
   Vec2 liquidCentreOfMass = Vec2::Constant(NAN);
@@ -39,6 +40,8 @@ struct Diagnostics {
   double contactAngleLocalDeg = NAN; // (b) line fit near the triple point, mean of the lines
   double contactAngleLeftDeg = NAN, contactAngleRightDeg = NAN;  // (b) per line (low / high s)
   double thetaDDeg = NAN;            // theta_D the corrected model applies (NaN for other models)
+  double contactLineSpeed = NAN;     // d(spread radius)/dt, smoothed (Wetting::lineSpeed)
+  double contactLineCapillaryNumber = NAN;  // mu_liquid U / alpha of that speed
   double spreadFactor = NAN;         // contact-line diameter / initial drop diameter
   double spreadRadius = NAN;         // half the contact-line diameter
   double dropHeight = NAN;           // highest interface point above the wall

@@ -2,6 +2,7 @@
 // summary.json at the end. Used by the CLI runner; knows nothing about terminals.
 #pragma once
 #include <chrono>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,6 +44,8 @@ private:
   bool writeFrames_;
   bool hasDrop_, surfaceTension_, contactDiagnostics_;
   std::vector<Diagnostics> history_;  // every timeseries row, for the end-of-run metrics
+  double impactTime_ = NAN;  // first row with a contact line
+  double viscousTimeScale_ = NAN, inertialTimeScale_ = NAN;  // 4 mu / (rho D0^2), U / D0
   bool haveInitial_ = false;
   Diagnostics initial_;
   std::chrono::steady_clock::time_point start_;

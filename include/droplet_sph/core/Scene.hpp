@@ -59,7 +59,13 @@ struct WettingProps {
   // three_phase (Hu & Adams): the walls are a third phase; Young: alpha_lg cos(theta) = alpha_sg - alpha_sl.
   double alphaSL = 0.0, alphaSG = 0.0;
   // corrected (the paper): theta_D, and its two corrections, each switchable.
-  double thetaDeg = 90.0;
+  double thetaDeg = 90.0;  // the fixed theta_D (static law), the start value (kistler)
+  // theta_D fixed, or Kistler's law (eq. 16) around theta_e from the contact-line speed
+  // (method.md 3), measured as the least-squares slope of the base half-width over the last
+  // speedWindow of time (default 2% of the end time).
+  enum class AngleLaw { Static, Kistler } law = AngleLaw::Static;
+  double thetaEDeg = 90.0;
+  double speedWindow = 0.0;
   bool normalCorrection = true;  // eq. 12 at contact-line particles
   bool gradCCorrection = true;   // eq. 13: wall particles take the colour of the extended profile
   int contactLayers = 2;         // fluid layers above the wall that count as "at the contact line"

@@ -71,6 +71,9 @@ public:
   // theta_D of the corrected model, radians in (0, pi); takes effect on the next step.
   // Throws std::invalid_argument outside (0, pi) or when the scene's model is not corrected.
   void setContactAngle(double theta);
+  // Switches the corrected model to Kistler's law (eq. 16) around theta_e (radians, (0, pi))
+  // from the next step; setContactAngle switches back to a fixed angle. Throws as above.
+  void setDynamicContactAngle(double thetaE);
 
 private:
   // -- set-up

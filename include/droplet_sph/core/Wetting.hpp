@@ -2,9 +2,12 @@
 //  - contact lines located every step on every wall from the first fluid layer;
 //  - eq. 13: wall particles take a temporary colour (liquid or gas) from the drop profile
 //    extended into the wall as a straight line through the triple point (half-plane test);
-//  - eq. 12: contact-line particles get the normal n = n_wall cos(theta_D) + t_wall sin(theta_D).
+//  - eq. 12: contact-line particles get the normal n = n_wall cos(theta_D) + t_wall sin(theta_D);
+//  - theta_D fixed, or Kistler's law (eq. 16) from the contact-line speed every step.
 #pragma once
 #include <vector>
+
+#include "droplet_sph/core/DynamicAngle.hpp"
 
 #include "droplet_sph/core/ParticleSet.hpp"
 #include "droplet_sph/core/Scene.hpp"
@@ -38,18 +41,32 @@ struct ContactLine {
 // first fluid layer (height < dx; ghosts included, so mirrored lines appear too), midway
 // between the outermost liquid particle and its gas neighbour, on the wall surface. Runs of
 // a single particle are treated as noise; a gap of more than 2 dx breaks a run.
-// `majority[w]` gets the dominant phase of wall w's first layer (kGas if empty).
+// `layers[w]` gets the phase counts of wall w's first layer.
+struct FirstLayer {
+  size_t liquid = 0, total = 0;
+  int majority() const { return 2 * liquid > total ? kLiquid : kGas; }  // kGas if empty
+};
 std::vector<ContactLine> findContactLines(const ParticleSet& ps, const std::vector<WallSide>& walls,
-                                          double dx, std::vector<int>* majority = nullptr);
+                                          double dx, std::vector<FirstLayer>* layers = nullptr);
+
+// The wall with the most liquid in its first layer (-1 if none has any).
+int wettedWall(const std::vector<FirstLayer>& layers);
+
+// The wetted base on wall `w` (index `k`) along the wall: from the lowest to the highest of
+// its contact lines (ghost images included); a single line whose liquid side ends at a
+// symmetry plane is mirrored there (a half drop). False when that gives no extent.
+bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
+                const std::vector<ContactLine>& lines, double& sMin, double& sMax);
 
 class Wetting {
 public:
   explicit Wetting(const Scene& scene);
 
-  // Locates the contact lines and, for the corrected model with the gradC correction,
-  // gives every wall particle its temporary colour (ps.colour). Call after the positions
-  // (and ghosts) are final for the step.
-  void update(ParticleSet& ps);
+  // Locates the contact lines, measures the contact-line speed, sets theta_D by the angle
+  // law and, for the corrected model with the gradC correction, gives every wall particle
+  // its temporary colour (ps.colour). Call after the positions (and ghosts) are final for
+  // the step at `time`.
+  void update(ParticleSet& ps, double time);
   // Eq. 12 at the contact-line particles (liquid n, gas -n), keeping |gradC|; call after
   // the surface stress is computed.
   void correctNormals(ParticleSet& ps) const;
@@ -57,14 +74,27 @@ public:
   const std::vector<WallSide>& walls() const { return walls_; }
   const std::vector<ContactLine>& contactLines() const { return lines_; }
   double thetaD() const { return theta_; }  // radians
-  void setThetaD(double theta) { theta_ = theta; }
+  // A fixed theta_D (radians) from now on.
+  void setStatic(double theta) { law_ = WettingProps::AngleLaw::Static, theta_ = theta; }
+  // Kistler's law around theta_e (radians) from now on.
+  void setKistler(double thetaE) { law_ = WettingProps::AngleLaw::Kistler, thetaE_ = thetaE; }
+  WettingProps::AngleLaw law() const { return law_; }
+  double thetaE() const { return thetaE_; }  // radians (the law's; NaN while static)
+  // Contact-line speed d(base half-width)/dt, positive when advancing, smoothed over
+  // wetting.speed_window (SlopeFilter); NaN before the drop touches a wall.
+  double lineSpeed() const { return lineSpeed_; }
+  // Ca = mu_liquid U / alpha of that speed (eq. 16).
+  double lineCapillaryNumber() const;
 
 private:
   const Scene& scene_;
   std::vector<WallSide> walls_;
   std::vector<ContactLine> lines_;
-  std::vector<int> majority_;
-  double theta_;
+  std::vector<FirstLayer> layers_;
+  WettingProps::AngleLaw law_;
+  double theta_, thetaE_;
+  SlopeFilter speed_;
+  double lineSpeed_;
 };
 
 }  // namespace droplet_sph

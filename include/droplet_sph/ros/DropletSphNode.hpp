@@ -67,14 +67,19 @@ private:
   State state_ = State::Idle;
   long stepBudget_ = 0;                   // "step N": steps still to take before pausing
   bool resetRequested_ = false;
-  std::optional<double> pendingTheta_;    // radians
+  struct AngleChange {
+    bool dynamic;  // Kistler's law around theta (theta_e), else a fixed theta_D
+    double theta;  // radians
+  };
+  std::optional<AngleChange> pendingAngle_;
   std::unique_ptr<Scene> pendingScene_;
   std::string lastError_;
 
   // Owned by the solver thread.
   Scene scene_;
   std::unique_ptr<Solver> solver_;
-  std::unique_ptr<Recorder> recorder_;
+  std::unique_ptr<Recorder> recorder_;  // output_dir for the first run, output_dir/reset_<k> after k resets
+  int resets_ = 0;
   double initialMass_ = 0.0;
 
   // The latest state, for the publisher and save_snapshot (snapMutex_).

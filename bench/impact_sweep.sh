@@ -1,0 +1,33 @@
+#!/usr/bin/env bash
+# Drop impact (issue 5; paper figs. 10-15; not run in CI):
+#   - impact_water.yaml at constant theta_D = 50, 70, 90, 100, 110, 130, 145, 160, 175
+#     degrees (paper fig. 14), 100 x 100 particles unless N is given;
+#   - impact_glycerin.yaml with Kistler's law (paper figs. 11, 15).
+# Then bench/impact_plots.py: max spread vs angle against both branches of eq. 15, D/D0
+# and the dynamic angle vs dimensionless time, particle snapshots at maximum spread, and
+# a table (markdown) on stdout.
+#   bash bench/impact_sweep.sh [JOBS] [N]
+# One thread per run, JOBS runs at a time (default: the number of cores). About 10 minutes
+# of one core per water run at N = 100 and 25 for the glycerin one.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+JOBS=${1:-$(nproc)}
+N=${2:-100}
+RUN=build/devel/lib/droplet_sph/droplet_sph_run
+[[ -x $RUN ]] || bash scripts/build.sh
+OUT=bench/out/impact_n$N
+mkdir -p "$OUT"
+run_case() {
+  local name=$1
+  shift
+  /usr/bin/time -f "%e" -o "$OUT/$name.time" "$RUN" "$@" --out "$OUT/$name" --threads 1 \
+    > "$OUT/$name.log" 2>&1 || echo "FAILED: $OUT/$name (see $OUT/$name.log)"
+}
+export -f run_case; export RUN OUT
+{
+  echo "glycerin config/scenes/impact_glycerin.yaml"
+  for a in 50 70 90 100 110 130 145 160 175; do
+    echo "water_$a config/scenes/impact_water.yaml --set wetting.theta_deg=$a --set resolution.dx=1125e-6/$N"
+  done
+} | xargs -P "$JOBS" -I{} bash -c 'run_case {}'
+/usr/bin/python3 bench/impact_plots.py "$OUT"

@@ -1,0 +1,37 @@
+// Dynamic contact angle (paper section 4.5, method.md 3): Hoffman's function (eq. 17), its
+// inverse, Kistler's law (eq. 16), and the contact-line speed from the measured spread radius.
+#pragma once
+#include <deque>
+
+namespace droplet_sph {
+
+// Eq. 17: f_H(x) = acos(1 - 2 tanh(5.16 (x / (1 + 1.31 x^0.99))^0.706)), x >= 0, radians.
+double hoffman(double x);
+// Inverse of eq. 17 for theta in (0, pi): a bisection in log x over [1e-30, 1e12] (f_H is
+// monotone; f_H^-1 is 1.4e-7 at 1 degree and 7.3e10 at 179), relative tolerance 1e-13.
+double hoffmanInverse(double theta);
+// Eq. 16: theta_D = f_H(Ca + f_H^-1(theta_e)) while the line advances (Ca > 0); theta_e while
+// it rests or recedes (Ca <= 0; a signed Ca would reach theta_D = 0, full wetting, as soon as
+// |Ca| > f_H^-1(theta_e)).
+double kistlerAngle(double capillaryNumber, double thetaE);
+
+// Rate of change of a noisy signal (the spread radius, which moves in jumps of about dx as
+// the outermost liquid particle changes): the least-squares slope of the samples of the last
+// `window` of time. NaN until two samples span a tenth of the window.
+class SlopeFilter {
+public:
+  explicit SlopeFilter(double window) : window_(window) {}
+  void add(double t, double value);
+  void reset() { samples_.clear(); }
+  double slope() const;
+  double window() const { return window_; }
+
+private:
+  struct Sample {
+    double t, value;
+  };
+  double window_;
+  std::deque<Sample> samples_;
+};
+
+}  // namespace droplet_sph

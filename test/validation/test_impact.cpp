@@ -1,0 +1,87 @@
+// Moving contact lines (method.md 3, 5): the water drop impact at constant angles, coarse
+// (50 x 50 particles, R/dx = 11), and Kistler's dynamic angle while the line advances.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../core/TestUtil.hpp"
+#include "droplet_sph/core/DynamicAngle.hpp"
+
+using namespace droplet_sph;
+
+namespace {
+
+struct ImpactRun {
+  std::map<std::string, double> m;
+  std::vector<Diagnostics> history;
+  size_t penetrations = 0;
+  double massDrift = 0;
+};
+
+ImpactRun impact(Overrides o, double end) {
+  o.push_back({"resolution.dx", "1125e-6/50"});
+  o.push_back({"time.end", std::to_string(end)});
+  const Scene scene = loadSceneFile(test::sourcePath("config/scenes/impact_water.yaml"), o);
+  ImpactRun r;
+  Solver* s = nullptr;
+  const Diagnostics d0 = measure(Solver(scene));
+  r.m = test::runCaseMetrics(scene, &s, &r.history);  // a blow-up throws and fails the test
+  const Diagnostics d1 = measure(*s);
+  r.penetrations = d1.wallPenetrations;
+  r.massDrift = std::abs(d1.massLiquid + d1.massGas - d0.massLiquid - d0.massGas) / (d0.massLiquid + d0.massGas);
+  std::cout << "impact";
+  for (const auto& [k, v] : o) std::cout << " " << k << "=" << v;
+  std::cout << ": max D/D0 " << r.m.at("max_spread_factor") << " at t = " << r.m.at("time_of_max_spread")
+            << " (impact " << r.m.at("time_of_impact") << "; eq. 15 " << r.m.at("max_spread_factor_eq15_thin_film")
+            << " / " << r.m.at("max_spread_factor_eq15_thick_film") << "), steps " << s->stepCount() << "\n";
+  return r;
+}
+
+}  // namespace
+
+TEST(Impact, MaxSpreadFallsWithTheContactAngle) {
+  // Issue 5: impacts at 50, 90 and 160 degrees run to their maximum spread without blowing
+  // up, and the maximum falls as the angle rises (eq. 15 gives 2.51 / 2.31 / 1.99 and 4.37 /
+  // 3.63 / 2.63 on its two branches: 8% and 14% steps on the lower one, far above the 2 dx/D0
+  // = 0.09 quantum of a spread measured from particle positions).
+  const double end = 1.6e-3;  // the 50-degree drop, the slowest, peaks near 1.3 ms
+  double last = INFINITY;
+  for (double theta : {50.0, 90.0, 160.0}) {
+    const ImpactRun r = impact({{"wetting.theta_deg", std::to_string(theta)}}, end);
+    EXPECT_EQ(r.penetrations, 0u);
+    EXPECT_LT(r.massDrift, 1e-13);
+    EXPECT_NEAR(r.m.at("time_of_impact"), 125e-6, 10e-6);  // 125 um gap at 1 m/s
+    // The maximum was passed: it came well before the end and the drop has since retracted.
+    EXPECT_LT(r.m.at("time_of_max_spread"), 0.9 * end) << theta;
+    EXPECT_LT(r.history.back().spreadFactor, r.m.at("max_spread_factor") - 0.05) << theta;
+    EXPECT_LT(r.m.at("max_spread_factor"), last) << theta;
+    last = r.m.at("max_spread_factor");
+  }
+}
+
+TEST(Impact, KistlerRaisesThetaDWhileTheLineAdvances) {
+  // Issue 5: while the line advances, Kistler's law gives theta_D = f_H(Ca + f_H^-1(theta_e))
+  // > theta_e; at rest or receding, theta_e. The water impact spreads at ~1 m/s (Ca ~ 0.016,
+  // theta_D ~ 100 degrees around theta_e = 90).
+  const double thetaE = 90.0;
+  const ImpactRun r = impact({{"wetting.angle_law", "kistler"},
+                              {"wetting.theta_e_deg", std::to_string(thetaE)},
+                              {"wetting.speed_window", "4e-5"}},
+                             0.5e-3);
+  EXPECT_EQ(r.penetrations, 0u);
+  int advancing = 0, raised = 0;
+  for (const Diagnostics& d : r.history) {
+    const double expect = kistlerAngle(d.contactLineCapillaryNumber, thetaE * kPi / 180) * 180 / kPi;
+    EXPECT_NEAR(d.thetaDDeg, expect, 1e-9) << "t " << d.time;  // the law applied is eq. 16
+    if (d.contactLineSpeed > 0.0) {
+      ++advancing;
+      EXPECT_GT(d.thetaDDeg, thetaE);
+      raised += d.thetaDDeg > thetaE + 5.0;
+    } else {
+      EXPECT_EQ(d.thetaDDeg, thetaE);
+    }
+  }
+  // The spreading phase, 0.13-0.5 ms, is mostly advancing at Ca > 0.005 (+3.4 degrees).
+  EXPECT_GT(advancing, 20);
+  EXPECT_GT(raised, 10);
+}
