@@ -7,8 +7,8 @@
 # and the dynamic angle vs dimensionless time, particle snapshots at maximum spread, and
 # a table (markdown) on stdout.
 #   bash bench/impact_sweep.sh [JOBS] [N]
-# One thread per run, JOBS runs at a time (default: the number of cores). About 10 minutes
-# of one core per water run at N = 100 and 25 for the glycerin one.
+# One thread per run, JOBS runs at a time (default: the number of cores). About 15 minutes
+# of one core per water run at N = 100 (25 for the two wide ones) and 15 for the glycerin one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=${1:-$(nproc)}
@@ -25,9 +25,13 @@ run_case() {
 }
 export -f run_case; export RUN OUT
 {
-  echo "glycerin config/scenes/impact_glycerin.yaml"
+  echo "glycerin config/scenes/impact_glycerin.yaml --set time.end=6e-3"
   for a in 50 70 90 100 110 130 145 160 175; do
-    echo "water_$a config/scenes/impact_water.yaml --set wetting.theta_deg=$a --set resolution.dx=1125e-6/$N"
+    # Below 90 degrees the drop spreads to D/D0 ~ 4 and would reach the side wall of the
+    # paper's 1125 um box: those runs get a box 1.5x wider (150 x 100 particles).
+    wide=""
+    (( a < 90 )) && wide="--set domain.xmax=1687.5e-6"
+    echo "water_$a config/scenes/impact_water.yaml --set wetting.theta_deg=$a --set resolution.dx=1125e-6/$N --set time.end=1.5e-3 $wide"
   done
 } | xargs -P "$JOBS" -I{} bash -c 'run_case {}'
 /usr/bin/python3 bench/impact_plots.py "$OUT"

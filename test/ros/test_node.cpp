@@ -128,7 +128,8 @@ TEST(Node, DynamicModeAppliesKistlersLaw) {
   // Kistler's law gives theta_e while the line rests or recedes and more while it
   // advances; the default scene's line moves at ~0.05 at most (Ca = mu U / alpha < 0.01),
   // which keeps theta_D below ~85 degrees.
-  ASSERT_TRUE(waitFor([] { return std::abs(get(&Latest::angle).theta_d_deg - 90.0) > 1.0; }, 5.0));
+  ASSERT_TRUE(waitFor([] { return get(&Latest::angle).theta_d_deg < 85.0; }, 5.0))  // the last test set 120
+      << get(&Latest::angle).theta_d_deg;
   for (int k = 0; k < 10; ++k) {
     const double theta = get(&Latest::angle).theta_d_deg;
     EXPECT_GE(theta, 75.0 - 1e-9);
