@@ -25,13 +25,17 @@ run_case() {
 }
 export -f run_case; export RUN OUT
 {
-  echo "glycerin config/scenes/impact_glycerin.yaml --set time.end=6e-3"
+  # Longest first. Each water run ends a little after the maximum spread seen at 50 x 50.
   for a in 50 70 90 100 110 130 145 160 175; do
     # Below 90 degrees the drop spreads to D/D0 ~ 4 and would reach the side wall of the
     # paper's 1125 um box: those runs get a box 1.5x wider (150 x 100 particles).
-    wide=""
-    (( a < 90 )) && wide="--set domain.xmax=1687.5e-6"
-    echo "water_$a config/scenes/impact_water.yaml --set wetting.theta_deg=$a --set resolution.dx=1125e-6/$N --set time.end=1.5e-3 $wide"
+    extra=""
+    (( a < 90 )) && extra="--set domain.xmax=1687.5e-6 --set time.end=1.5e-3"
+    (( a >= 90 && a < 130 )) && extra="--set time.end=1.4e-3"
+    (( a == 130 )) && extra="--set time.end=1.2e-3"
+    (( a > 130 )) && extra="--set time.end=1.0e-3"
+    echo "water_$a config/scenes/impact_water.yaml --set wetting.theta_deg=$a --set resolution.dx=1125e-6/$N $extra"
+    (( a == 70 )) && echo "glycerin config/scenes/impact_glycerin.yaml --set time.end=6e-3"
   done
 } | xargs -P "$JOBS" -I{} bash -c 'run_case {}'
 /usr/bin/python3 bench/impact_plots.py "$OUT"

@@ -78,25 +78,41 @@ int wettedWall(const std::vector<FirstLayer>& layers) {
 bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
                 const std::vector<ContactLine>& lines, double& sMin, double& sMax) {
   const WallSide& w = walls[k];
-  int n = 0;
-  const ContactLine* only = nullptr;
-  for (const ContactLine& cl : lines) {
-    if (cl.wall != k) continue;
-    if (n++ == 0) sMin = sMax = cl.s;
-    sMin = std::min(sMin, cl.s), sMax = std::max(sMax, cl.s);
-    only = &cl;
+  std::vector<const ContactLine*> on;
+  for (const ContactLine& cl : lines)
+    if (cl.wall == k) on.push_back(&cl);
+  if (on.empty()) return false;
+  std::sort(on.begin(), on.end(), [](const ContactLine* a, const ContactLine* b) { return a->s < b->s; });
+  // Ends of the wall along s: a liquid segment open toward one of them reaches it, or,
+  // at a symmetry plane, continues in its mirror image.
+  const bool alongX = w.side == kBottom || w.side == kTop;
+  const int lowSide = alongX ? kLeft : kBottom, highSide = alongX ? kRight : kTop;
+  const double lowEnd = scene.sideCoordinate(lowSide), highEnd = scene.sideCoordinate(highSide);
+  // Liquid segments between consecutive lines: a line with the gas toward +s closes one.
+  double best = -1.0;
+  auto consider = [&](double lo, double hi) {
+    if (hi - lo > best) best = hi - lo, sMin = lo, sMax = hi;
+  };
+  const bool gasUp = on.front()->towardGas.dot(w.tangent) > 0;
+  size_t i = 0;
+  if (gasUp) {  // liquid below the first line: open toward the low end
+    const double hi = on[0]->s;
+    consider(scene.boundary[lowSide] == BoundaryType::Symmetry ? 2 * lowEnd - hi : lowEnd, hi);
+    i = 1;
   }
-  if (n == 1) {
-    const bool alongX = w.side == kBottom || w.side == kTop;
-    const bool liquidLow = only->towardGas.dot(w.tangent) > 0;
-    const int endSide = alongX ? (liquidLow ? kLeft : kRight) : (liquidLow ? kBottom : kTop);
-    if (scene.boundary[endSide] == BoundaryType::Symmetry) {
-      const double plane = scene.sideCoordinate(endSide);
-      sMin = std::min(only->s, 2 * plane - only->s);
-      sMax = std::max(only->s, 2 * plane - only->s);
+  for (; i < on.size(); ++i) {
+    if (on[i]->towardGas.dot(w.tangent) > 0) continue;  // a stray closing line
+    const double lo = on[i]->s;
+    size_t j = i + 1;
+    while (j < on.size() && !(on[j]->towardGas.dot(w.tangent) > 0)) ++j;
+    if (j < on.size()) {
+      consider(lo, on[j]->s);
+    } else {  // open toward the high end
+      consider(lo, scene.boundary[highSide] == BoundaryType::Symmetry ? 2 * highEnd - lo : highEnd);
     }
+    i = j;
   }
-  return n > 0 && sMax > sMin;
+  return best > 0.0;
 }
 
 Wetting::Wetting(const Scene& scene)

@@ -52,9 +52,10 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const std::vect
 // The wall with the most liquid in its first layer (-1 if none has any).
 int wettedWall(const std::vector<FirstLayer>& layers);
 
-// The wetted base on wall `w` (index `k`) along the wall: from the lowest to the highest of
-// its contact lines (ghost images included); a single line whose liquid side ends at a
-// symmetry plane is mirrored there (a half drop). False when that gives no extent.
+// The wetted base on wall `k` along the wall: the longest liquid segment between its
+// contact lines (ghost images included), so that small fragments and droplets thrown off
+// the drop do not count. A segment open toward a symmetry plane continues in its mirror
+// image (a half drop); open toward a wall, it reaches that wall. False without lines.
 bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
                 const std::vector<ContactLine>& lines, double& sMin, double& sMax);
 

@@ -1,0 +1,63 @@
+// The wetted base along a wall from its contact lines (Wetting.hpp: baseExtent).
+#include <gtest/gtest.h>
+
+#include "droplet_sph/core/Wetting.hpp"
+
+using namespace droplet_sph;
+
+namespace {
+
+Scene box(BoundaryType left) {
+  Scene s;
+  s.xmin = 0, s.xmax = 1, s.ymin = 0, s.ymax = 1;
+  s.boundary = {left, BoundaryType::FreeSlip, BoundaryType::NoSlip, BoundaryType::FreeSlip};
+  return s;
+}
+
+// A line on the bottom wall (index of kBottom among the walls) at s, gas toward +s or -s.
+ContactLine line(int wall, double s, bool gasUp) {
+  ContactLine cl;
+  cl.wall = wall, cl.s = s, cl.point = Vec2(s, 0);
+  cl.towardGas = gasUp ? Vec2::UnitX() : Vec2(-Vec2::UnitX());
+  return cl;
+}
+
+int bottomIndex(const std::vector<WallSide>& walls) {
+  for (size_t k = 0; k < walls.size(); ++k)
+    if (walls[k].side == kBottom) return static_cast<int>(k);
+  return -1;
+}
+
+}  // namespace
+
+TEST(ContactLines, HalfDropMirrorsAtTheSymmetryPlane) {
+  const Scene s = box(BoundaryType::Symmetry);
+  const auto walls = wallSides(s);
+  const int b = bottomIndex(walls);
+  double lo = 0, hi = 0;
+  ASSERT_TRUE(baseExtent(s, walls, b, {line(b, 0.3, true)}, lo, hi));
+  EXPECT_DOUBLE_EQ(lo, -0.3);
+  EXPECT_DOUBLE_EQ(hi, 0.3);
+  // With its ghost image's line too (a base within a kernel support of the plane).
+  ASSERT_TRUE(baseExtent(s, walls, b, {line(b, -0.05, false), line(b, 0.05, true)}, lo, hi));
+  EXPECT_DOUBLE_EQ(lo, -0.05);
+  EXPECT_DOUBLE_EQ(hi, 0.05);
+}
+
+TEST(ContactLines, FragmentsDoNotCountAndAFullDropHasTwoLines) {
+  const Scene s = box(BoundaryType::FreeSlip);
+  const auto walls = wallSides(s);
+  const int b = bottomIndex(walls);
+  double lo = 0, hi = 0;
+  // A full drop from 0.2 to 0.6 and a fragment thrown off to 0.8-0.83.
+  ASSERT_TRUE(baseExtent(s, walls, b,
+                         {line(b, 0.2, false), line(b, 0.6, true), line(b, 0.8, false), line(b, 0.83, true)}, lo, hi));
+  EXPECT_DOUBLE_EQ(lo, 0.2);
+  EXPECT_DOUBLE_EQ(hi, 0.6);
+  // Liquid reaching the left wall (no symmetry): the segment ends at the wall.
+  ASSERT_TRUE(baseExtent(s, walls, b, {line(b, 0.4, true)}, lo, hi));
+  EXPECT_DOUBLE_EQ(lo, 0.0);
+  EXPECT_DOUBLE_EQ(hi, 0.4);
+  // No line on that wall: no base.
+  EXPECT_FALSE(baseExtent(s, walls, b, {}, lo, hi));
+}
