@@ -97,6 +97,9 @@ if(DROPLET_SPH_BUILD_TESTS)
   add_test(NAME unit.cli_blowup_exits_3_and_keeps_output
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/check_blowup.sh $<TARGET_FILE:droplet_sph_run>
             ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/blowup.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_test_blowup)
+  add_test(NAME unit.cli_restart_after_sigkill_is_bit_identical
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/check_restart.sh $<TARGET_FILE:droplet_sph_run>
+            ${CMAKE_CURRENT_SOURCE_DIR}/config/scenes/impact_water.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_test_restart)
 endif()
 
 # ---------------------------------------------------------------- benchmarks

@@ -1,4 +1,6 @@
 // droplet_sph_run SCENE.yaml --out DIR [--set key=value ...] [--end-time T] [--threads N]
+//                 [--checkpoint-every T]
+// droplet_sph_run --restart CHECKPOINT.h5 --out DIR [--end-time T] [--threads N] [--checkpoint-every T]
 // Batch runner on the ROS-free core. Exit codes: 0 finished, 2 bad input, 3 blow-up,
 // 4 output error.
 #include <omp.h>
@@ -8,8 +10,10 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
+#include <optional>
 #include <string>
 
+#include "droplet_sph/core/Checkpoint.hpp"
 #include "droplet_sph/core/Recorder.hpp"
 #include "droplet_sph/core/Scene.hpp"
 #include "droplet_sph/core/Solver.hpp"
@@ -20,15 +24,21 @@ namespace {
 
 const char* kUsage =
     "usage: droplet_sph_run SCENE.yaml --out DIR [--set key=value ...] [--end-time T] [--threads N]\n"
+    "                       [--checkpoint-every T]\n"
+    "       droplet_sph_run --restart CHECKPOINT.h5 --out DIR [--end-time T] [--threads N] [--checkpoint-every T]\n"
     "  --set key=value   override any scene key (dotted path, e.g. phases.liquid.mu=0.1)\n"
     "  --end-time T      run to sim time T instead of the scene's time.end\n"
     "  --threads N       OpenMP threads (default: OMP_NUM_THREADS or all cores)\n"
+    "  --checkpoint-every T  write DIR/checkpoint.h5 (atomically) every T of sim time\n"
+    "  --restart FILE    continue the run saved in a checkpoint, bit-identically (the scene is\n"
+    "                    the checkpoint's own; --set is not allowed)\n"
     "writes DIR/run.h5, DIR/run.xdmf, DIR/summary.json\n";
 
 struct Args {
-  std::string scene, out;
+  std::string scene, out, restart;
   Overrides sets;
-  double endTime = -1.0;
+  double endTime = -1.0, checkpointEvery = 0.0;
+  std::string endTimeText;
   int threads = 0;
 };
 
@@ -65,13 +75,24 @@ Args parseArgs(int argc, char** argv) {
       } catch (const SceneError& e) {
         usageError(e.what());
       }
-    } else if (arg == "--end-time") a.endTime = positiveNumber(arg, value());
-    else if (arg == "--threads") a.threads = static_cast<int>(positiveNumber(arg, value()));
+    } else if (arg == "--end-time") {
+      a.endTimeText = value();
+      a.endTime = positiveNumber(arg, a.endTimeText);
+    } else if (arg == "--threads") a.threads = static_cast<int>(positiveNumber(arg, value()));
+    else if (arg == "--checkpoint-every") a.checkpointEvery = positiveNumber(arg, value());
+    else if (arg == "--restart") a.restart = value();
     else if (!arg.empty() && arg[0] == '-') usageError("unknown option " + arg);
     else if (a.scene.empty()) a.scene = arg;
     else usageError("more than one scene file given: " + arg);
   }
-  if (a.scene.empty()) usageError("no scene file given");
+  if (!a.restart.empty()) {
+    if (!a.scene.empty()) usageError("--restart takes the scene from the checkpoint: drop " + a.scene);
+    if (!a.sets.empty()) usageError("--set cannot change a restarted run's scene");
+  } else if (a.scene.empty()) {
+    usageError("no scene file given");
+  } else if (a.endTime > 0) {
+    a.sets.push_back({"time.end", a.endTimeText});  // part of the scene text, so checkpoints keep it
+  }
   if (a.out.empty()) usageError("--out DIR is required");
   return a;
 }
@@ -118,9 +139,19 @@ int main(int argc, char** argv) {
   if (args.threads > 0) omp_set_num_threads(args.threads);
 
   Scene scene;
+  std::optional<SolverState> restart;
   try {
-    scene = loadSceneFile(args.scene, args.sets);
+    if (args.restart.empty()) {
+      scene = loadSceneFile(args.scene, args.sets);
+    } else {
+      Checkpoint c = readCheckpoint(args.restart);
+      scene = std::move(c.scene);
+      restart = std::move(c.state);
+    }
   } catch (const SceneError& e) {
+    std::cerr << "droplet_sph_run: " << e.what() << "\n";
+    return 2;
+  } catch (const H5Error& e) {
     std::cerr << "droplet_sph_run: " << e.what() << "\n";
     return 2;
   }
@@ -130,11 +161,22 @@ int main(int argc, char** argv) {
   std::unique_ptr<Recorder> recorder;
   try {
     solver = std::make_unique<Solver>(scene);
+    if (restart) solver->restore(*restart);
     recorder = std::make_unique<Recorder>(args.out, scene);
+  } catch (const std::invalid_argument& e) {
+    std::cerr << "droplet_sph_run: " << args.restart << ": " << e.what() << "\n";
+    return 2;
   } catch (const std::exception& e) {
     std::cerr << "droplet_sph_run: " << e.what() << "\n";
     return 4;
   }
+  if (restart) std::cerr << "droplet_sph_run: restarted from " << args.restart << " at t = " << solver->time()
+                         << ", step " << solver->stepCount() << "\n";
+  const std::string checkpointPath = args.out + "/checkpoint.h5";
+  auto nextCheckpoint = [&](double t) {
+    return args.checkpointEvery > 0 ? (std::floor(t / args.checkpointEvery + 1e-9) + 1) * args.checkpointEvery : INFINITY;
+  };
+  double checkpointAt = nextCheckpoint(solver->time());
   const ParticleSet& ps = solver->particles();
   std::cerr << "droplet_sph_run: scene '" << scene.name << "': " << ps.nFluid << " fluid + " << ps.nWall
             << " wall particles, kernel " << kernelTypeName(scene.kernel) << " h/dx " << scene.hOverDx
@@ -151,6 +193,10 @@ int main(int argc, char** argv) {
     while (solver->time() < scene.endTime * (1 - 1e-12)) {
       solver->step();
       recorder->observe(*solver);
+      if (solver->time() >= checkpointAt * (1 - 1e-12)) {
+        writeCheckpoint(*solver, checkpointPath);
+        checkpointAt = nextCheckpoint(solver->time());
+      }
       if (solver->dtLimit() != lastLimit) {
         lastLimit = solver->dtLimit();
         if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");

@@ -66,11 +66,12 @@ Handle openReadOnly(const char* fn, const std::string& file) {
 }
 
 // Writes a whole 1-D dataset `name` in `group`.
+// `lcpl` may ask for the intermediate groups of a path to be created.
 void writeArray(hid_t group, const std::string& name, hid_t fileType, hid_t memType,
-                const void* data, size_t count, const std::string& error) {
+                const void* data, size_t count, const std::string& error, hid_t lcpl = H5P_DEFAULT) {
   const hsize_t dims[1] = {count};
   Handle space = own(H5Screate_simple(1, dims, nullptr), H5Sclose, error);
-  Handle ds = own(H5Dcreate2(group, name.c_str(), fileType, space.get(), H5P_DEFAULT,
+  Handle ds = own(H5Dcreate2(group, name.c_str(), fileType, space.get(), lcpl,
                              H5P_DEFAULT, H5P_DEFAULT),
                   H5Dclose, error);
   if (count > 0)
@@ -137,7 +138,42 @@ std::filesystem::path xdmfPathFor(const std::string& h5Path) {
   return std::filesystem::path(h5Path).replace_extension(".xdmf");
 }
 
+// A variable-length string keeps the text in the global heap, so a long scene does not
+// run into the 64 KiB object header limit.
+void writeSceneAttribute(hid_t file, const std::string& sceneText, const std::string& error) {
+  Handle type = own(H5Tcopy(H5T_C_S1), H5Tclose, error);
+  check(H5Tset_size(type.get(), H5T_VARIABLE), error);
+  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), error);
+  Handle space = own(H5Screate(H5S_SCALAR), H5Sclose, error);
+  Handle attr = own(H5Acreate2(file, "scene", type.get(), space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose, error);
+  const char* text = sceneText.c_str();
+  check(H5Awrite(attr.get(), type.get(), &text), error);
+}
+
 }  // namespace
+
+void h5WriteFileAtomic(const std::string& path, const std::string& sceneText, const H5Arrays& data) {
+  H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
+  const std::string tmp = path + ".tmp", where = "h5WriteFileAtomic: " + tmp + ": ";
+  {
+    Handle fapl = fileAccess(where + "cannot create file access list");
+    Handle file = own(H5Fcreate(tmp.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()), H5Fclose,
+                      where + "cannot create file");
+    writeSceneAttribute(file.get(), sceneText, where + "cannot write attribute 'scene'");
+    Handle lcpl = own(H5Pcreate(H5P_LINK_CREATE), H5Pclose, where + "cannot create link list");
+    check(H5Pset_create_intermediate_group(lcpl.get(), 1), where + "cannot set link list");
+    for (const auto& [name, v] : data.doubles)
+      writeArray(file.get(), name, H5T_IEEE_F64LE, H5T_NATIVE_DOUBLE, v.data(), v.size(),
+                 where + "cannot write '" + name + "'", lcpl.get());
+    for (const auto& [name, v] : data.ints)
+      writeArray(file.get(), name, H5T_STD_I32LE, H5T_NATIVE_INT32, v.data(), v.size(),
+                 where + "cannot write '" + name + "'", lcpl.get());
+    check(H5Fflush(file.get(), H5F_SCOPE_GLOBAL), where + "flush failed");
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) throw H5Error("h5WriteFileAtomic: cannot rename " + tmp + " to " + path + ": " + ec.message());
+}
 
 H5Output::H5Output(const std::string& path, const std::string& sceneText) : path_(path) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);
@@ -149,19 +185,7 @@ H5Output::H5Output(const std::string& path, const std::string& sceneText) : path
   Handle file = own(H5Fcreate(path_.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, fapl.get()),
                     H5Fclose, where + "cannot create file");
 
-  // A variable-length string keeps the text in the global heap, so a long scene
-  // does not run into the 64 KiB object header limit.
-  const std::string sceneError = where + "cannot write attribute 'scene'";
-  Handle type = own(H5Tcopy(H5T_C_S1), H5Tclose, sceneError);
-  check(H5Tset_size(type.get(), H5T_VARIABLE), sceneError);
-  check(H5Tset_cset(type.get(), H5T_CSET_UTF8), sceneError);
-  Handle space = own(H5Screate(H5S_SCALAR), H5Sclose, sceneError);
-  Handle attr = own(H5Acreate2(file.get(), "scene", type.get(), space.get(), H5P_DEFAULT,
-                               H5P_DEFAULT),
-                    H5Aclose, sceneError);
-  const char* text = sceneText.c_str();
-  check(H5Awrite(attr.get(), type.get(), &text), sceneError);
-
+  writeSceneAttribute(file.get(), sceneText, where + "cannot write attribute 'scene'");
   for (const char* group : {"/timeseries", "/frames"})
     own(H5Gcreate2(file.get(), group, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT), H5Gclose,
         where + "cannot create group " + group);

@@ -144,6 +144,46 @@ void Solver::setDynamicContactAngle(double thetaE) {
   wetting_.setKistler(thetaE);
 }
 
+SolverState Solver::state() const {
+  const size_t n = ps_.nFluid;
+  SolverState s;
+  s.time = time_, s.dt = dt_, s.steps = steps_, s.dtLimit = dtLimit_;
+  s.velocityFieldApplied = velocityFieldApplied_;
+  s.r.assign(ps_.r.begin(), ps_.r.begin() + n);
+  s.v.assign(ps_.v.begin(), ps_.v.begin() + n);
+  s.a.assign(ps_.a.begin(), ps_.a.begin() + n);
+  s.m.assign(ps_.m.begin(), ps_.m.begin() + n);
+  s.phase.assign(ps_.phase.begin(), ps_.phase.begin() + n);
+  s.colour.assign(ps_.colour.begin(), ps_.colour.begin() + n);
+  s.id.assign(ps_.id.begin(), ps_.id.begin() + n);
+  s.wetting = wetting_.state();
+  return s;
+}
+
+void Solver::restore(const SolverState& s) {
+  const size_t n = ps_.nFluid;
+  for (size_t size : {s.r.size(), s.v.size(), s.a.size(), s.m.size(), s.phase.size(), s.colour.size(), s.id.size()})
+    if (size != n)
+      throw std::invalid_argument("restore: the state has " + std::to_string(size) + " fluid particles, the scene " +
+                                  std::to_string(n));
+  std::copy(s.r.begin(), s.r.end(), ps_.r.begin());
+  std::copy(s.v.begin(), s.v.end(), ps_.v.begin());
+  std::copy(s.m.begin(), s.m.end(), ps_.m.begin());
+  std::copy(s.phase.begin(), s.phase.end(), ps_.phase.begin());
+  std::copy(s.colour.begin(), s.colour.end(), ps_.colour.begin());
+  std::copy(s.id.begin(), s.id.end(), ps_.id.begin());
+  time_ = s.time, steps_ = s.steps;
+  velocityFieldApplied_ = s.velocityFieldApplied;
+  wetting_.restore(s.wetting);
+  // The derived fields (ghosts, pairs, densities, pressures, stresses) for diagnostics;
+  // then the saved accelerations, step and wetting state, which the rebuild must not
+  // replace (it would feed the speed filter a second sample of this time).
+  evaluateForces();
+  std::copy(s.a.begin(), s.a.end(), ps_.a.begin());
+  dt_ = s.dt, dtLimit_ = s.dtLimit;
+  wetting_.restore(s.wetting);
+}
+
 // ------------------------------------------------------------------ integration
 
 namespace {

@@ -47,7 +47,11 @@ TEST(Impact, MaxSpreadFallsWithTheContactAngle) {
   const double end = 1.6e-3;  // the 50-degree drop, the slowest, peaks near 1.3 ms
   double last = INFINITY;
   for (double theta : {50.0, 90.0, 160.0}) {
-    const ImpactRun r = impact({{"wetting.theta_deg", std::to_string(theta)}}, end);
+    Overrides o{{"wetting.theta_deg", std::to_string(theta)}};
+    // At 50 degrees the drop spreads to D/D0 ~ 4.4, the side wall of the paper's box (4.5):
+    // a box 1.5x wider keeps it clear (as bench/impact_sweep.sh does).
+    if (theta < 90) o.push_back({"domain.xmax", "1687.5e-6"});
+    const ImpactRun r = impact(o, end);
     EXPECT_EQ(r.penetrations, 0u);
     EXPECT_LT(r.massDrift, 1e-13);
     EXPECT_NEAR(r.m.at("time_of_impact"), 125e-6, 10e-6);  // 125 um gap at 1 m/s

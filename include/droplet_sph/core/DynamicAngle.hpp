@@ -2,6 +2,7 @@
 // inverse, Kistler's law (eq. 16), and the contact-line speed from the measured spread radius.
 #pragma once
 #include <deque>
+#include <utility>
 
 namespace droplet_sph {
 
@@ -26,10 +27,13 @@ public:
   double slope() const;
   double window() const { return window_; }
 
-private:
   struct Sample {
     double t, value;
   };
+  const std::deque<Sample>& samples() const { return samples_; }
+  void restore(std::deque<Sample> samples) { samples_ = std::move(samples); }
+
+private:
   double window_;
   std::deque<Sample> samples_;
 };

@@ -54,6 +54,15 @@ private:
   std::vector<std::pair<double, size_t>> frameTimes_;  // time, particle count
 };
 
+// A whole file at once: root string attribute "scene" and 1-D datasets by path (groups
+// created as needed), written to `path`.tmp and renamed over `path`, so that a crash never
+// leaves a half-written file in its place.
+struct H5Arrays {
+  std::vector<std::pair<std::string, std::vector<double>>> doubles;
+  std::vector<std::pair<std::string, std::vector<int32_t>>> ints;
+};
+void h5WriteFileAtomic(const std::string& path, const std::string& sceneText, const H5Arrays& data);
+
 // Read-back helpers (tests, tools). Throw H5Error on a missing object.
 std::vector<double> h5ReadDoubles(const std::string& file, const std::string& dataset);
 std::vector<int32_t> h5ReadInts(const std::string& file, const std::string& dataset);

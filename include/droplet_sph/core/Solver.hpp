@@ -4,6 +4,7 @@
 #pragma once
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 #include "droplet_sph/core/CellGrid.hpp"
 #include "droplet_sph/core/Kernels.hpp"
@@ -30,6 +31,20 @@ struct StepTimings {
   double total() const {
     return integrate + ghosts + neighbours + density + surfaceStress + walls + forces + dt;
   }
+};
+
+// Everything a bit-identical restart needs: the fluid particles in their current order,
+// the clock, and the wetting state. Walls, ghosts, neighbours, densities, pressures and
+// surface stresses are rebuilt from these.
+struct SolverState {
+  double time = 0, dt = 0;
+  long steps = 0;
+  DtLimit dtLimit = DtLimit::Fixed;
+  bool velocityFieldApplied = false;
+  std::vector<Vec2> r, v, a;
+  std::vector<double> m;
+  std::vector<int32_t> phase, colour, id;
+  WettingState wetting;
 };
 
 class Solver {
@@ -74,6 +89,12 @@ public:
   // Switches the corrected model to Kistler's law (eq. 16) around theta_e (radians, (0, pi))
   // from the next step; setContactAngle switches back to a fixed angle. Throws as above.
   void setDynamicContactAngle(double thetaE);
+
+  // The state after the last step, and its restoration into a solver built from the same
+  // scene: the next step() then continues exactly as the original run's did. Throws
+  // std::invalid_argument if the fluid particle count differs.
+  SolverState state() const;
+  void restore(const SolverState& s);
 
 private:
   // -- set-up

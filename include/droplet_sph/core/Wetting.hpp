@@ -59,6 +59,13 @@ int wettedWall(const std::vector<FirstLayer>& layers);
 bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
                 const std::vector<ContactLine>& lines, double& sMin, double& sMax);
 
+// What a restart needs of the wetting state (the rest is rebuilt every step).
+struct WettingState {
+  WettingProps::AngleLaw law = WettingProps::AngleLaw::Static;
+  double theta = 0, thetaE = 0, lineSpeed = 0;
+  std::deque<SlopeFilter::Sample> speedSamples;
+};
+
 class Wetting {
 public:
   explicit Wetting(const Scene& scene);
@@ -86,6 +93,12 @@ public:
   double lineSpeed() const { return lineSpeed_; }
   // Ca = mu_liquid U / alpha of that speed (eq. 16).
   double lineCapillaryNumber() const;
+
+  WettingState state() const { return {law_, theta_, thetaE_, lineSpeed_, speed_.samples()}; }
+  void restore(const WettingState& s) {
+    law_ = s.law, theta_ = s.theta, thetaE_ = s.thetaE, lineSpeed_ = s.lineSpeed;
+    speed_.restore(s.speedSamples);
+  }
 
 private:
   const Scene& scene_;
