@@ -40,15 +40,17 @@ for path in glob.glob(os.path.join(out, "water_*")):
             water.append((angle, *r))
 water.sort(key=lambda w: w[0])
 
-print("| theta_D | max D/D0 | t of max [ms] | eq. 15 h* < delta | eq. 15 h* > delta | in band | particles | steps | wall time s |")
-print("|---|---|---|---|---|---|---|---|---|")
+print("| theta_D | max D/D0 | t of max after impact [ms] | peak passed | eq. 15 h* < delta | eq. 15 h* > delta | vs band | max detached liquid | particles | steps | wall time s |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
 for angle, s, ts, f in water:
     lo, hi = s["max_spread_factor_eq15_thin_film"], s["max_spread_factor_eq15_thick_film"]
     m = s["max_spread_factor"]
     band = "yes" if lo <= m <= hi else ("below" if m < lo else "above")
-    print("| %g | %.3f | %.3f | %.3f | %.3f | %s | %d | %d | %.0f |" % (
-        angle, m, 1e3 * (s["time_of_max_spread"] - s["time_of_impact"]), lo, hi, band, s["particles"],
-        s["steps"], s["wall_time_s"]))
+    # A maximum in the last 5% of the run is a lower bound: the drop was still spreading.
+    passed = "yes" if s["time_of_max_spread"] < 0.95 * s["sim_time"] else "no (still spreading)"
+    print("| %g | %.3f | %.3f | %s | %.3f | %.3f | %s | %d | %d | %d | %.0f |" % (
+        angle, m, 1e3 * (s["time_of_max_spread"] - s["time_of_impact"]), passed, lo, hi, band,
+        s["max_detached_liquid"], s["particles"], s["steps"], s["wall_time_s"]))
 
 if water:
     fig, (a1, a2) = plt.subplots(1, 2, figsize=(12, 4.5))

@@ -1,5 +1,7 @@
 #include "droplet_sph/ros/DropletSphNode.hpp"
 
+#include "droplet_sph/core/Checkpoint.hpp"
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -40,6 +42,11 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   pnh.param("publish_rate", publishRate_, 10.0);
   pnh.param("autostart", autostart_, true);
   pnh.param("exit_at_end", exitAtEnd_, false);
+  pnh.param("checkpoint_every", checkpointEvery_, 0.0);
+  if (!(checkpointEvery_ >= 0.0 && std::isfinite(checkpointEvery_)))
+    throw std::runtime_error("parameter ~checkpoint_every = " + std::to_string(checkpointEvery_) +
+                             ": allowed range [0, inf) (sim time; 0 = off)");
+  nextCheckpoint_ = checkpointEvery_;
   if (!(publishRate_ > 0.0 && publishRate_ <= 1000.0))
     throw std::runtime_error("parameter ~publish_rate = " + std::to_string(publishRate_) + ": allowed range (0, 1000] Hz");
   if (frameId_.empty()) throw std::runtime_error("parameter ~frame_id is empty: give a frame name");
@@ -104,6 +111,7 @@ void DropletSphNode::solverLoop() {
           }
           solver_ = std::make_unique<Solver>(scene_);
           initialMass_ = totalMass(*solver_);
+          nextCheckpoint_ = checkpointEvery_;
           if (recorder_) {
             recorder_.reset();  // if the next folder cannot be opened, recording stops (last_error)
             recorder_ = std::make_unique<Recorder>(outputDir_ + "/reset_" + std::to_string(++resets_), scene_);
@@ -132,7 +140,14 @@ void DropletSphNode::solverLoop() {
       try {
         const double t0 = solver_->time();
         solver_->step();
-        if (recorder_) recorder_->observe(*solver_);
+        if (recorder_) {
+          recorder_->observe(*solver_);
+          // Periodic checkpoints next to the run's record (droplet_sph_run --restart reads them).
+          if (checkpointEvery_ > 0 && solver_->time() >= nextCheckpoint_) {
+            writeCheckpoint(*solver_, recorder_->outDir() + "/checkpoint.h5");
+            nextCheckpoint_ = (std::floor(solver_->time() / checkpointEvery_) + 1) * checkpointEvery_;
+          }
+        }
         ++rateSteps, rateSim += solver_->time() - t0;
       } catch (const BlowUpError& e) {
         std::lock_guard<std::mutex> lock(mutex_);
@@ -147,14 +162,24 @@ void DropletSphNode::solverLoop() {
           }
         }
         ROS_ERROR("droplet_sph_node: %s (paused; reset or load a scene)", e.what());
+      } catch (const std::exception& e) {  // output (HDF5, disk): pause, keep serving
+        std::lock_guard<std::mutex> lock(mutex_);
+        state_ = State::Paused, stepBudget_ = 0, lastError_ = std::string("output failed: ") + e.what();
+        state = state_, error = lastError_;
+        ROS_ERROR("droplet_sph_node: %s (paused)", lastError_.c_str());
       }
       std::lock_guard<std::mutex> lock(mutex_);
       if (stepBudget_ > 0 && --stepBudget_ == 0 && state_ != State::Failed) state_ = State::Paused;
       if (solver_->time() >= scene_.endTime && state_ == State::Running) {
         state_ = State::Finished;
         if (recorder_) {
-          recorder_->recordNow(*solver_);
-          recorder_->writeSummary(*solver_, "finished", "");
+          try {
+            recorder_->recordNow(*solver_);
+            recorder_->writeSummary(*solver_, "finished", "");
+          } catch (const std::exception& e) {
+            lastError_ = std::string("output failed: ") + e.what();
+            ROS_ERROR("droplet_sph_node: %s", lastError_.c_str());
+          }
         }
       }
       state = state_;
