@@ -9,15 +9,7 @@ bash scripts/setup.sh
 bash scripts/build.sh
 OUT=${OUT:-$PWD/out/default}
 rm -rf "$OUT" && mkdir -p "$OUT"
-export PATH=/usr/bin:$PATH
-export ROS_HOME=$PWD/build/ros_home ROS_LOG_DIR=$PWD/build/ros_home/log
-mkdir -p "$ROS_LOG_DIR"
-set +u
-source build/devel/setup.bash
-set -u
-# A free port for this job's own master.
-PORT=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
-export ROS_MASTER_URI=http://127.0.0.1:$PORT ROS_HOSTNAME=127.0.0.1
+source scripts/ros_env.sh
 roslaunch -p "$PORT" droplet_sph droplet_sph.launch exit_at_end:=true \
   record:="$OUT/run.bag" output_dir:="$OUT" "$@"
 echo "main: outputs in $OUT: $(cd "$OUT" && ls | tr '\n' ' ')"

@@ -126,21 +126,24 @@ void Solver::fillLattice() {
   }
 }
 
-void Solver::setContactAngle(double theta) {
-  if (scene_.wetting.model != WettingProps::Model::Corrected)
-    throw std::invalid_argument("theta_D needs the corrected wetting model; this scene's is not");
+namespace {
+// The corrected model's angle setters: `what` names the angle in the message.
+void checkAngleRequest(const Scene& scene, const char* what, double theta) {
+  if (scene.wetting.model != WettingProps::Model::Corrected)
+    throw std::invalid_argument(std::string(what) + " needs the corrected wetting model; this scene's is not");
   if (!(theta > 0.0 && theta < kPi))
-    throw std::invalid_argument("theta_D = " + std::to_string(theta * 180 / kPi) +
+    throw std::invalid_argument(std::string(what) + " = " + std::to_string(theta * 180 / kPi) +
                                 " degrees: allowed range (0, 180)");
+}
+}  // namespace
+
+void Solver::setContactAngle(double theta) {
+  checkAngleRequest(scene_, "theta_D", theta);
   wetting_.setStatic(theta);
 }
 
 void Solver::setDynamicContactAngle(double thetaE) {
-  if (scene_.wetting.model != WettingProps::Model::Corrected)
-    throw std::invalid_argument("the dynamic law needs the corrected wetting model; this scene's is not");
-  if (!(thetaE > 0.0 && thetaE < kPi))
-    throw std::invalid_argument("theta_e = " + std::to_string(thetaE * 180 / kPi) +
-                                " degrees: allowed range (0, 180)");
+  checkAngleRequest(scene_, "theta_e", thetaE);
   wetting_.setKistler(thetaE);
 }
 
