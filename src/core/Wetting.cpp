@@ -78,16 +78,18 @@ int wettedWall(const std::vector<FirstLayer>& layers) {
 bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
                 const std::vector<ContactLine>& lines, double& sMin, double& sMax) {
   const WallSide& w = walls[k];
-  std::vector<const ContactLine*> on;
-  for (const ContactLine& cl : lines)
-    if (cl.wall == k) on.push_back(&cl);
-  if (on.empty()) return false;
-  std::sort(on.begin(), on.end(), [](const ContactLine* a, const ContactLine* b) { return a->s < b->s; });
   // Ends of the wall along s: a liquid segment open toward one of them reaches it, or,
   // at a symmetry plane, continues in its mirror image.
   const bool alongX = w.side == kBottom || w.side == kTop;
   const int lowSide = alongX ? kLeft : kBottom, highSide = alongX ? kRight : kTop;
   const double lowEnd = scene.sideCoordinate(lowSide), highEnd = scene.sideCoordinate(highSide);
+  // Lines inside the domain only: a ghost image's line alone (its source not detected as a
+  // line, e.g. at first contact) would open a segment toward the far end.
+  std::vector<const ContactLine*> on;
+  for (const ContactLine& cl : lines)
+    if (cl.wall == k && cl.s >= lowEnd && cl.s <= highEnd) on.push_back(&cl);
+  if (on.empty()) return false;
+  std::sort(on.begin(), on.end(), [](const ContactLine* a, const ContactLine* b) { return a->s < b->s; });
   // Liquid segments between consecutive lines: a line with the gas toward +s closes one.
   double best = -1.0;
   auto consider = [&](double lo, double hi) {

@@ -42,6 +42,8 @@ TEST(ContactLines, HalfDropMirrorsAtTheSymmetryPlane) {
   ASSERT_TRUE(baseExtent(s, walls, b, {line(b, -0.05, false), line(b, 0.05, true)}, lo, hi));
   EXPECT_DOUBLE_EQ(lo, -0.05);
   EXPECT_DOUBLE_EQ(hi, 0.05);
+  // The ghost image's line alone is no base (it would open a segment to the far wall).
+  EXPECT_FALSE(baseExtent(s, walls, b, {line(b, -0.05, false)}, lo, hi));
 }
 
 TEST(ContactLines, FragmentsDoNotCountAndAFullDropHasTwoLines) {
