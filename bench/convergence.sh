@@ -2,7 +2,8 @@
 # Convergence study (issue 4; paper figs. 16-19; not run in CI): relax60 with the corrected
 # model on a no-slip wall at dx = 0.5/45, 0.5/65, 0.5/85, 0.5/105 (or the resolutions
 # given), one thread per run, JOBS runs at a time. Prints final angle, D/D0 and wall shear
-# against dx. About 2, 8, 15 and 35 minutes per run on this machine's cores.
+# against dx, and bench/convergence.png. About 2, 8, 15 and 35 minutes per run on this
+# machine's cores (one core each).
 #   bash bench/convergence.sh [JOBS] [N ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -16,6 +17,7 @@ OUT=bench/out/convergence
 mkdir -p "$OUT"
 printf '%s\n' "${NS[@]}" | xargs -P "$JOBS" -I{} bash -c \
   "$RUN config/scenes/relax60.yaml --out $OUT/n{} --threads 1 --set resolution.dx=0.5/{} --set output.frame_interval=1.0 > $OUT/n{}.log 2>&1 || echo 'FAILED: n{}'"
+/usr/bin/python3 bench/convergence_plots.py "$OUT" "${NS[@]}"
 /usr/bin/python3 - "$OUT" "${NS[@]}" <<'PY'
 import json, os, sys
 out, ns = sys.argv[1], sys.argv[2:]
