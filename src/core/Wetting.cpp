@@ -143,15 +143,14 @@ const ContactLine* nearestLine(const std::vector<ContactLine>& lines, int k, dou
 void Wetting::update(ParticleSet& ps, double time) {
   const WettingProps& wp = scene_.wetting;
   lines_ = findContactLines(ps, walls_, scene_.dx, &layers_);
-  // Contact-line speed from the base half-width of the wetted wall. A base missed for less
-  // than a window (the line detection flickers for a few steps at first contact) keeps the
-  // last speed; the filter restarts when the drop has left the walls for longer.
+  // Contact-line speed from the base half-width of the wetted wall; the filter restarts
+  // whenever the drop leaves the walls (or has not touched yet).
   const int k = wettedWall(layers_);
   double sMin = 0, sMax = 0;
   if (k >= 0 && baseExtent(scene_, walls_, k, lines_, sMin, sMax)) {
     speed_.add(time, 0.5 * (sMax - sMin));
     lineSpeed_ = speed_.slope();
-  } else if (time - speed_.lastTime() > speed_.window()) {
+  } else {
     speed_.reset();
     lineSpeed_ = NAN;
   }

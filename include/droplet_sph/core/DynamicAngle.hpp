@@ -1,7 +1,6 @@
 // Dynamic contact angle (paper section 4.5, method.md 3): Hoffman's function (eq. 17), its
 // inverse, Kistler's law (eq. 16), and the contact-line speed from the measured spread radius.
 #pragma once
-#include <cmath>
 #include <deque>
 #include <utility>
 
@@ -25,8 +24,6 @@ public:
   explicit SlopeFilter(double window) : window_(window) {}
   void add(double t, double value);
   void reset() { samples_.clear(); }
-  bool empty() const { return samples_.empty(); }
-  double lastTime() const { return samples_.empty() ? -INFINITY : samples_.back().t; }
   double slope() const;
   double window() const { return window_; }
 

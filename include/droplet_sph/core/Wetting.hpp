@@ -89,8 +89,7 @@ public:
   WettingProps::AngleLaw law() const { return law_; }
   double thetaE() const { return thetaE_; }  // radians (the law's; NaN while static)
   // Contact-line speed d(base half-width)/dt, positive when advancing, smoothed over
-  // wetting.speed_window (SlopeFilter); NaN before the drop touches a wall and after it has
-  // left the walls for longer than the window.
+  // wetting.speed_window (SlopeFilter); NaN before the drop touches a wall.
   double lineSpeed() const { return lineSpeed_; }
   // Ca = mu_liquid U / alpha of that speed (eq. 16).
   double lineCapillaryNumber() const;
