@@ -45,8 +45,8 @@ TEST(Impact, MaxSpreadFallsWithTheContactAngle) {
   // and 4.37 / 3.63 / 2.63 on its two branches, steps far above the 2 dx / D0 = 0.09 quantum
   // of a spread measured from particle positions). Measured at this resolution: 90 degrees
   // peaks at ~3.0 near 1.2 ms, 160 at ~2.1 near 0.56 ms; the 50-degree film is still
-  // spreading at 1.5 ms (D/D0 > 5), so its spread at 1 ms, a lower bound of its maximum,
-  // is what is compared.
+  // spreading at 1 ms (4.37 there; it breaks up at 1.09 ms, after 4.50), so its spread up to
+  // 1 ms, a lower bound of its maximum, is what is compared.
   struct Case {
     double theta, end;
     bool toMaximum;
