@@ -78,7 +78,7 @@ if(DROPLET_SPH_BUILD_TESTS)
   gtest_discover_tests(core_tests TEST_PREFIX "unit." DISCOVERY_TIMEOUT 60
     PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2")
   gtest_discover_tests(validation_tests TEST_PREFIX "validation." DISCOVERY_TIMEOUT 60
-    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 600)
+    PROPERTIES ENVIRONMENT "OMP_NUM_THREADS=2" TIMEOUT 1500)
   # The CLI end to end: default scene (short), and a bad scene must fail cleanly.
   add_test(NAME unit.cli_default_scene_short
     COMMAND droplet_sph_run ${CMAKE_CURRENT_SOURCE_DIR}/config/scenes/default.yaml

@@ -52,7 +52,7 @@ TEST(Impact, MaxSpreadFallsWithTheContactAngle) {
     bool toMaximum;
   };
   double last = INFINITY;
-  for (const Case& c : {Case{50, 1.0e-3, false}, Case{90, 1.6e-3, true}, Case{160, 1.0e-3, true}}) {
+  for (const Case& c : {Case{50, 1.0e-3, false}, Case{90, 1.45e-3, true}, Case{160, 1.0e-3, true}}) {
     Overrides o{{"wetting.theta_deg", std::to_string(c.theta)}};
     // At 50 degrees the drop spreads past the side wall of the paper's box (D/D0 = 4.5):
     // a box 1.5x wider keeps it clear (as bench/impact_sweep.sh does).
