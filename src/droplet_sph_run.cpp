@@ -173,10 +173,8 @@ int main(int argc, char** argv) {
   if (restart) std::cerr << "droplet_sph_run: restarted from " << args.restart << " at t = " << solver->time()
                          << ", step " << solver->stepCount() << "\n";
   const std::string checkpointPath = args.out + "/checkpoint.h5";
-  auto nextCheckpoint = [&](double t) {
-    return args.checkpointEvery > 0 ? (std::floor(t / args.checkpointEvery + 1e-9) + 1) * args.checkpointEvery : INFINITY;
-  };
-  double checkpointAt = nextCheckpoint(solver->time());
+  Schedule checkpoints(args.checkpointEvery);  // interval 0 (no --checkpoint-every): never
+  checkpoints.skipPast(solver->time());
   const ParticleSet& ps = solver->particles();
   std::cerr << "droplet_sph_run: scene '" << scene.name << "': " << ps.nFluid << " fluid + " << ps.nWall
             << " wall particles, kernel " << kernelTypeName(scene.kernel) << " h/dx " << scene.hOverDx
@@ -193,10 +191,7 @@ int main(int argc, char** argv) {
     while (solver->time() < scene.endTime * (1 - 1e-12)) {
       solver->step();
       recorder->observe(*solver);
-      if (solver->time() >= checkpointAt * (1 - 1e-12)) {
-        writeCheckpoint(*solver, checkpointPath);
-        checkpointAt = nextCheckpoint(solver->time());
-      }
+      if (checkpoints.due(solver->time())) writeCheckpoint(*solver, checkpointPath);
       if (solver->dtLimit() != lastLimit) {
         lastLimit = solver->dtLimit();
         if (isatty(STDERR_FILENO)) std::fprintf(stderr, "\n");

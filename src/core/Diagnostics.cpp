@@ -136,15 +136,15 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
 
   // Spread: the extent of the contact lines along the wall (a half drop mirrored).
   double sMin = 0, sMax = 0;
-  baseExtent(scene, walls, best, lines, sMin, sMax);
-  if (sMax > sMin) {
+  const bool based = baseExtent(scene, walls, best, lines, sMin, sMax);
+  if (based) {
     d.spreadRadius = 0.5 * (sMax - sMin);
     d.spreadFactor = (sMax - sMin) / (2 * drop->radius);
   }
 
   // Wall shear du/dn in the first fluid layer (no-slip wall at rest: u_t / height), binned
   // by the distance from the drop centre to the domain side on that side.
-  const double sc = sMax > sMin ? 0.5 * (sMin + sMax) : w.s(drop->center);
+  const double sc = based ? 0.5 * (sMin + sMax) : w.s(drop->center);
   std::vector<double> sum(kWallShearBins, 0.0), count(kWallShearBins, 0.0);
   for (size_t i = 0; i < ps.nFluid; ++i) {
     const double h = w.height(ps.r[i]);

@@ -40,8 +40,8 @@ std::string jsonNumber(double v) {
 
 Recorder::Recorder(const std::string& outDir, const Scene& scene)
     : outDir_(outDir),
-      rowInterval_(scene.outputInterval),
-      frameInterval_(scene.frameInterval),
+      rows_(scene.outputInterval),
+      frames_(scene.frameInterval),
       writeFrames_(scene.writeFrames),
       hasDrop_(scene.drop() != nullptr),
       surfaceTension_(scene.surfaceTension.on),
@@ -59,18 +59,20 @@ Recorder::Recorder(const std::string& outDir, const Scene& scene)
   h5_ = std::make_unique<H5Output>(outDir + "/run.h5", scene.text);
 }
 
+double Schedule::following(double t) const {
+  return (std::floor((t + 1e-9 * std::max(1.0, t)) / interval_) + 1) * interval_;
+}
+
+bool Schedule::due(double t) {
+  if (!(interval_ > 0.0) || t + 1e-9 * std::max(1.0, t) < next_) return false;
+  next_ = following(t);
+  return true;
+}
+
 void Recorder::observe(const Solver& solver) {
   const double t = solver.time();
-  // A small slack so that an output time hit by round-off is not missed.
-  const double slack = 1e-9 * std::max(1.0, t);
-  if (t + slack >= nextRow_) {
-    writeRow(measure(solver));
-    nextRow_ = (std::floor((t + slack) / rowInterval_) + 1) * rowInterval_;
-  }
-  if (writeFrames_ && t + slack >= nextFrame_) {
-    writeFrame(solver);
-    nextFrame_ = (std::floor((t + slack) / frameInterval_) + 1) * frameInterval_;
-  }
+  if (rows_.due(t)) writeRow(measure(solver));
+  if (writeFrames_ && frames_.due(t)) writeFrame(solver);
 }
 
 void Recorder::recordNow(const Solver& solver) {

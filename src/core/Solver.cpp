@@ -177,10 +177,11 @@ void Solver::restore(const SolverState& s) {
   std::copy(s.id.begin(), s.id.end(), ps_.id.begin());
   time_ = s.time, steps_ = s.steps;
   velocityFieldApplied_ = s.velocityFieldApplied;
+  // The wetting law and angle first, so that the rebuild below uses them; the rebuild makes
+  // the derived fields (ghosts, pairs, densities, pressures, stresses) for diagnostics.
+  // Then the saved accelerations, step and wetting state again: the rebuild must not
+  // replace them (it fed the speed filter a second sample of this time).
   wetting_.restore(s.wetting);
-  // The derived fields (ghosts, pairs, densities, pressures, stresses) for diagnostics;
-  // then the saved accelerations, step and wetting state, which the rebuild must not
-  // replace (it would feed the speed filter a second sample of this time).
   evaluateForces();
   std::copy(s.a.begin(), s.a.end(), ps_.a.begin());
   dt_ = s.dt, dtLimit_ = s.dtLimit;

@@ -145,9 +145,9 @@ void Wetting::update(ParticleSet& ps, double time) {
   lines_ = findContactLines(ps, walls_, scene_.dx, &layers_);
   // Contact-line speed from the base half-width of the wetted wall; the filter restarts
   // whenever the drop leaves the walls (or has not touched yet).
-  const int k = wettedWall(layers_);
+  const int wet = wettedWall(layers_);
   double sMin = 0, sMax = 0;
-  if (k >= 0 && baseExtent(scene_, walls_, k, lines_, sMin, sMax)) {
+  if (wet >= 0 && baseExtent(scene_, walls_, wet, lines_, sMin, sMax)) {
     speed_.add(time, 0.5 * (sMax - sMin));
     lineSpeed_ = speed_.slope();
   } else {

@@ -46,7 +46,8 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   if (!(checkpointEvery_ >= 0.0 && std::isfinite(checkpointEvery_)))
     throw std::runtime_error("parameter ~checkpoint_every = " + std::to_string(checkpointEvery_) +
                              ": allowed range [0, inf) (sim time; 0 = off)");
-  nextCheckpoint_ = checkpointEvery_;
+  checkpoints_ = Schedule(checkpointEvery_);
+  checkpoints_.skipPast(0.0);
   if (!(publishRate_ > 0.0 && publishRate_ <= 1000.0))
     throw std::runtime_error("parameter ~publish_rate = " + std::to_string(publishRate_) + ": allowed range (0, 1000] Hz");
   if (frameId_.empty()) throw std::runtime_error("parameter ~frame_id is empty: give a frame name");
@@ -111,7 +112,7 @@ void DropletSphNode::solverLoop() {
           }
           solver_ = std::make_unique<Solver>(scene_);
           initialMass_ = totalMass(*solver_);
-          nextCheckpoint_ = checkpointEvery_;
+          checkpoints_.skipPast(0.0);
           if (recorder_) {
             recorder_.reset();  // if the next folder cannot be opened, recording stops (last_error)
             recorder_ = std::make_unique<Recorder>(outputDir_ + "/reset_" + std::to_string(++resets_), scene_);
@@ -143,10 +144,8 @@ void DropletSphNode::solverLoop() {
         if (recorder_) {
           recorder_->observe(*solver_);
           // Periodic checkpoints next to the run's record (droplet_sph_run --restart reads them).
-          if (checkpointEvery_ > 0 && solver_->time() >= nextCheckpoint_) {
+          if (checkpoints_.due(solver_->time()))
             writeCheckpoint(*solver_, recorder_->outDir() + "/checkpoint.h5");
-            nextCheckpoint_ = (std::floor(solver_->time() / checkpointEvery_) + 1) * checkpointEvery_;
-          }
         }
         ++rateSteps, rateSim += solver_->time() - t0;
       } catch (const BlowUpError& e) {

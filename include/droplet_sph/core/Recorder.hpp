@@ -16,6 +16,21 @@ namespace droplet_sph {
 // The fluid and wall particles of the current state (ghosts left out).
 Frame makeFrame(const Solver& solver);
 
+// Times k * interval (k = 0, 1, ...) for periodic output: due(t) is true once t has reached
+// the next of them, which then moves past t. A slack of 1e-9 max(1, t) keeps a time hit by
+// round-off from being missed. An interval <= 0 is never due.
+class Schedule {
+public:
+  explicit Schedule(double interval = 0.0) : interval_(interval) {}
+  bool due(double t);
+  // The next time becomes the first one strictly after t (not t itself).
+  void skipPast(double t) { next_ = following(t); }
+
+private:
+  double following(double t) const;
+  double interval_, next_ = 0.0;
+};
+
 class Recorder {
 public:
   // Creates `outDir` if needed and opens outDir/run.h5. Throws H5Error / std::runtime_error.
@@ -38,9 +53,8 @@ private:
 
   std::string outDir_;
   std::unique_ptr<H5Output> h5_;
-  double nextRow_ = 0.0, nextFrame_ = 0.0;
+  Schedule rows_, frames_;
   double lastRowTime_ = -1.0, lastFrameTime_ = -1.0;
-  double rowInterval_, frameInterval_;
   bool writeFrames_;
   bool hasDrop_, surfaceTension_, contactDiagnostics_;
   std::vector<Diagnostics> history_;  // every timeseries row, for the end-of-run metrics

@@ -57,7 +57,7 @@ private:
   std::string outputDir_;
   double publishRate_ = 10.0;
   double checkpointEvery_ = 0.0;  // sim time between checkpoints (0: none)
-  double nextCheckpoint_ = 0.0;
+  Schedule checkpoints_;
   bool autostart_ = true, exitAtEnd_ = false;
 
   ros::Publisher particlesPub_, anglePub_, spreadPub_, statusPub_;
