@@ -73,7 +73,20 @@ double dampedPeriod(double omega0, double gamma) {
 
 Cap exactCap(double area, double theta) {
   const double R = std::sqrt(area / (theta - std::sin(theta) * std::cos(theta)));
-  return {R, R * std::sin(theta), R * (1 - std::cos(theta))};
+  return {R, 2 * R * std::sin(theta), R * (1 - std::cos(theta))};
+}
+
+Cap exactCornerCap(double area, double theta) {
+  const double c = -std::cos(theta), L = std::sin(theta) + c;  // unit radius, corner at 0
+  if (!(L > 0)) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan, nan};
+  }
+  // f = integral over x in [0, L] of (c + sqrt(1 - (x - c)^2)), in closed form (u = x - c).
+  auto F = [](double u) { return 0.5 * (u * std::sqrt(1 - u * u) + std::asin(u)); };
+  const double f = c * L + F(L - c) - F(-c);
+  const double R = std::sqrt(area / f);
+  return {R, R * L, R * L};  // the arc's highest point in the quadrant is on the walls
 }
 
 double maxSpreadEq15(double We, double Re, double theta, bool thinFilm) {
@@ -136,13 +149,20 @@ void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history,
     if (std::abs(c - plane) < drop.radius) mirror *= 2.0;
   }
   const double area = mirror * history.front().liquidArea;
-  const Cap cap = exactCap(area, theta);
+  // A drop centred on the meeting point of two walls sits in their corner.
+  bool corner = false;
+  for (int sx : {kLeft, kRight})
+    for (int sy : {kBottom, kTop})
+      corner |= scene.isWall(sx) && scene.isWall(sy) &&
+                std::abs(drop.center.x() - scene.sideCoordinate(sx)) < 0.5 * scene.dx &&
+                std::abs(drop.center.y() - scene.sideCoordinate(sy)) < 0.5 * scene.dx;
+  const Cap cap = corner ? exactCornerCap(area, theta) : exactCap(area, theta);
   const double deg = 180.0 / kPi;
   m.push_back({"contact_angle_fit_deg", meanFrom(history, from, [](const Diagnostics& d) { return d.contactAngleFitDeg; })});
   m.push_back({"contact_angle_local_deg", meanFrom(history, from, [](const Diagnostics& d) { return d.contactAngleLocalDeg; })});
   m.push_back({"contact_angle_fit_deg_exact", theta * deg});
   m.push_back({"spread_factor", meanFrom(history, from, [](const Diagnostics& d) { return d.spreadFactor; })});
-  m.push_back({"spread_factor_exact", 2 * cap.halfWidth / (2 * drop.radius)});
+  m.push_back({"spread_factor_exact", cap.wetted / (2 * drop.radius)});
   m.push_back({"drop_height", meanFrom(history, from, [](const Diagnostics& d) { return d.dropHeight; })});
   m.push_back({"drop_height_exact", cap.height});
   m.push_back({"fit_radius", meanFrom(history, from, [](const Diagnostics& d) { return d.fitRadius; })});

@@ -35,12 +35,21 @@ double dropModeDamping(int n, double muIn, double muOut, double rhoIn, double rh
 // Period of the damped oscillator, 2 pi / sqrt(omega0^2 - gamma^2) (infinite if overdamped).
 double dampedPeriod(double omega0, double gamma);
 
-// The exact 2D cap of area A on a flat wall at angle theta (radians), no gravity:
-// A = R^2 (theta - sin theta cos theta), base half-width R sin theta, height R (1 - cos theta).
+// The exact 2D equilibrium of a drop of area A at angle theta (radians), no gravity: an arc
+// of radius R meeting the wall(s) at theta. `wetted` is the length of wall it covers (what
+// Diagnostics measures as the spread), `height` its highest point above the wall.
 struct Cap {
-  double radius, halfWidth, height;
+  double radius, wetted, height;
 };
+// On a flat wall: A = R^2 (theta - sin theta cos theta), wetted 2 R sin theta,
+// height R (1 - cos theta).
 Cap exactCap(double area, double theta);
+// In a 90-degree corner of two walls with theta on both: by symmetry the centre lies on the
+// corner's diagonal, at -R cos theta from each wall, so each wall is wetted over
+// L = R (sin theta - cos theta) from the corner, and A = R^2 f(theta) with f the area of the
+// unit disc inside the quadrant. Only for theta > 45 degrees (the disc covers the corner);
+// NaN fields below, where the liquid fills the corner instead (Concus-Finn).
+Cap exactCornerCap(double area, double theta);
 
 // Paper eq. 15 (Farrokhpanah's 2D energy balance after Mao et al.): the maximum spread
 // D_max/D0 of a drop impacting at Weber number We = rho U^2 D0 / alpha and Reynolds number

@@ -1,0 +1,47 @@
+// Exact equilibrium caps the wetting cases compare with (method.md 5; hard case corner60).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "droplet_sph/core/Analysis.hpp"
+#include "droplet_sph/core/Types.hpp"
+
+using namespace droplet_sph;
+
+namespace {
+constexpr double kRad = kPi / 180.0;
+const double kHalfDrop = kPi * 0.25 * 0.25 / 2;  // the mirrored area of the R0 = 0.25 half drop
+}  // namespace
+
+TEST(Caps, FlatWallMatchesMethodTable) {
+  // method.md 5 gives D/D0 = wetted / (2 R0) to 4-5 digits: half a unit of the last one.
+  struct Ref {
+    double deg, spread;
+  };
+  for (const Ref& r : {Ref{15, 2.9863}, Ref{30, 2.0821}, Ref{45, 1.6589}, Ref{60, 1.3850}, Ref{90, 1.0},
+                       Ref{120, 0.6827}, Ref{150, 0.3588}, Ref{175, 0.0616}})
+    EXPECT_NEAR(exactCap(kHalfDrop, r.deg * kRad).wetted / 0.5, r.spread, 5e-5) << r.deg;
+  const Cap c60 = exactCap(kHalfDrop, 60 * kRad);  // relax60: height 0.1999, radius 0.3998
+  EXPECT_NEAR(c60.height, 0.1999, 5e-5);
+  EXPECT_NEAR(c60.radius, 0.3998, 5e-5);
+}
+
+TEST(Caps, CornerAt90IsTheQuarterDisc) {
+  // At 90 degrees the centre is the corner itself: a quarter disc, A = pi R^2 / 4, wetting
+  // R of each wall. Closed form against closed form: round-off only.
+  const Cap c = exactCornerCap(kPi * 0.3 * 0.3 / 4, 90 * kRad);
+  EXPECT_NEAR(c.radius, 0.3, 1e-12);
+  EXPECT_NEAR(c.wetted, 0.3, 1e-12);
+  EXPECT_NEAR(c.height, 0.3, 1e-12);
+}
+
+TEST(Caps, CornerAt60MatchesQuadrature) {
+  // The quarter disc R0 = 0.25 of config/scenes/hard/corner60.yaml: R = 0.78933, L = 0.28891
+  // from a trapezoidal quadrature of the disc inside the quadrant (2e5 intervals; its error
+  // ~1e-9 is far below the 1e-5 tolerance, half a unit of the 5th digit).
+  const Cap c = exactCornerCap(kPi * 0.25 * 0.25 / 4, 60 * kRad);
+  EXPECT_NEAR(c.radius, 0.78933, 1e-5);
+  EXPECT_NEAR(c.wetted, 0.28891, 1e-5);
+  // Below 45 degrees the liquid fills the corner: no drop shape.
+  EXPECT_TRUE(std::isnan(exactCornerCap(0.1, 40 * kRad).radius));
+}
