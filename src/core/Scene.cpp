@@ -9,6 +9,25 @@
 #include <sstream>
 
 namespace droplet_sph {
+
+std::string oneLine(const std::string& text) {
+  std::string out;
+  for (const char ch : text) {
+    const auto c = static_cast<unsigned char>(ch);
+    if (c == '\n') out += "\\n";
+    else if (c == '\t') out += "\\t";
+    else if (c < 0x20 || c == 0x7f) {
+      static const char* hex = "0123456789abcdef";
+      out += "\\x";
+      out += hex[c >> 4];
+      out += hex[c & 15];
+    } else {
+      out += ch;
+    }
+  }
+  return out;
+}
+
 namespace {
 
 std::string show(const YAML::Node& n) {
@@ -248,6 +267,11 @@ Scene buildScene(const YAML::Node& root) {
       if (std::abs(length / s.dx - std::round(length / s.dx)) > 1e-6)
         fail(r.key("dx"), r.child("dx"),
              std::string("the domain ") + name + " " + num(length) + " must be a whole multiple of dx");
+    const double sites = std::round(s.width() / s.dx) * std::round(s.height() / s.dx);
+    if (sites > kMaxLatticeSites)
+      fail(r.key("dx"), r.child("dx"),
+           "gives " + num(sites) + " particles over the domain, more than the " + num(kMaxLatticeSites) +
+               " allowed (memory)");
   }
   {
     MapReader b(top.child("boundaries"), "boundaries");

@@ -60,7 +60,7 @@ TEST(Scene, OverridesApplyToNestedKeysAndListItems) {
 
 TEST(Scene, ShippedScenesLoad) {
   int n = 0;
-  for (const auto& e : std::filesystem::directory_iterator(test::sourcePath("config/scenes"))) {
+  for (const auto& e : std::filesystem::recursive_directory_iterator(test::sourcePath("config/scenes"))) {
     if (e.path().extension() != ".yaml") continue;
     EXPECT_NO_THROW(loadSceneFile(e.path().string())) << e.path();
     ++n;
@@ -115,13 +115,31 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"bad list index in --set", {{"bodies.3.radius", "0.1"}}, nullptr, {"bodies.3.radius", "index"}},
         Bad{"not YAML", {}, "domain: [unclosed", {"not valid YAML"}},
         Bad{"non-numeric fraction", {{"resolution.dx", "0.5/x"}}, nullptr, {"resolution.dx", "0.5/x"}},
-        Bad{"frames flag not boolean", {{"output.frames", "maybe"}}, nullptr, {"output.frames", "true or false"}}),
+        Bad{"frames flag not boolean", {{"output.frames", "maybe"}}, nullptr, {"output.frames", "true or false"}},
+        Bad{"not a number", {{"phases.liquid.mu", "nan"}}, nullptr, {"phases.liquid.mu", "nan", "allowed range"}},
+        Bad{"newline inside a value", {{"resolution.kernel", "\"cu\\nbic\""}}, nullptr, {"resolution.kernel", "'cu\\nbic'"}},
+        Bad{"too many particles", {{"resolution.dx", "0.5/50000"}}, nullptr, {"resolution.dx", "2.5e+09 particles", "2e+07"}}),
     [](const ::testing::TestParamInfo<Bad>& info) {
       std::string name = info.param.what;
       for (char& c : name)
         if (!std::isalnum(static_cast<unsigned char>(c))) c = '_';
       return name;
     });
+
+TEST(Scene, FuzzFindingsGiveOneLineErrors) {
+  // Inputs libFuzzer found to break the one-line rule (bench/fuzz_scenes.sh), kept so that
+  // they stay fixed: each must load or give a one-line SceneError.
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(test::sourcePath("test/fuzz_regressions"))) {
+    ++n;
+    try {
+      loadSceneFile(e.path().string());
+    } catch (const SceneError& err) {
+      EXPECT_EQ(std::string(err.what()).find('\n'), std::string::npos) << e.path() << ": " << err.what();
+    }
+  }
+  EXPECT_GE(n, 1);
+}
 
 TEST(Scene, MissingFileIsAClearError) {
   try {

@@ -13,9 +13,13 @@
 
 namespace droplet_sph {
 
+// `text` on one line: control characters (a newline inside a quoted YAML value, a raw byte
+// quoted back by the YAML parser) written as \n, \t or \xNN.
+std::string oneLine(const std::string& text);
+
 // Bad scene input. what() is one line naming the key, the value and what is allowed.
 struct SceneError : std::runtime_error {
-  using std::runtime_error::runtime_error;
+  explicit SceneError(const std::string& message) : std::runtime_error(oneLine(message)) {}
 };
 
 // One fluid phase (paper eq. 7 closes the equations per phase).
@@ -92,6 +96,11 @@ struct VelocityField {
   double atTime = 0.0;
   Vec2 operator()(const Vec2& p) const;
 };
+
+// The most particles (fluid lattice sites, walls not counted) a scene may ask for: a guard
+// against a mistyped dx running the machine out of memory (24 GiB holds about 4e7 at the
+// measured bytes per particle, bench/RESULTS.md), not a limit of the method.
+constexpr double kMaxLatticeSites = 2e7;
 
 struct Scene {
   std::string name;
