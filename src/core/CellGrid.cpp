@@ -2,7 +2,6 @@
 
 #include <cmath>
 
-
 namespace droplet_sph {
 
 void CellGrid::build(const std::vector<Vec2>& r, const Vec2& lo, const Vec2& hi, double cellSize) {
@@ -25,6 +24,29 @@ void CellGrid::build(const std::vector<Vec2>& r, const Vec2& lo, const Vec2& hi,
 }
 
 int CellGrid::cellOf(const Vec2& p) const { return cellY(p.y()) * nx_ + cellX(p.x()); }
+
+void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
+  support2 = kernel.support() * kernel.support();
+  const long nRows = static_cast<long>(rows());
+#pragma omp parallel for schedule(static)
+  for (long i = 0; i < nRows; ++i) {
+    const Vec2 ri = r[i];
+    for (uint32_t k = start[i]; k < start[i + 1]; ++k) {
+      const double ddx = ri.x() - r[j[k]].x(), ddy = ri.y() - r[j[k]].y();
+      const double d2 = ddx * ddx + ddy * ddy;
+      dx[k] = ddx;
+      dy[k] = ddy;
+      if (d2 < support2) {
+        const double d = std::sqrt(d2);
+        W[k] = kernel.W(d);
+        Fr[k] = kernel.dWdr(d) / d;
+      } else {
+        W[k] = 0.0;
+        Fr[k] = 0.0;
+      }
+    }
+  }
+}
 
 std::vector<std::vector<int32_t>> bruteForceNeighbours(const std::vector<Vec2>& r, size_t nRows,
                                                        double radius) {

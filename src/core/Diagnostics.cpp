@@ -51,7 +51,7 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
 
   // The wetted wall: most liquid in the first fluid layer.
   std::vector<FirstLayer> layers;
-  const std::vector<ContactLine> all = findContactLines(ps, walls, dx, &layers);
+  const std::vector<ContactLine> all = findContactLines(ps, scene, walls, &layers);
   const int best = wettedWall(layers);
   if (best < 0) return;
   const WallSide& w = walls[best];
@@ -72,7 +72,8 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
     if (ps.phase[i] != kLiquid) continue;
     for (uint32_t k = pl.start[i]; k < pl.start[i + 1]; ++k) {
       const int32_t j = pl.j[k];
-      if (ps.phase[j] != kGas || pl.dx[k] * pl.dx[k] + pl.dy[k] * pl.dy[k] > 2.25 * dx * dx) continue;
+      if (ps.phase[j] != kGas || !pl.inSupport(k) || pl.dx[k] * pl.dx[k] + pl.dy[k] * pl.dy[k] > 2.25 * dx * dx)
+        continue;
       pts.push_back(ps.r[i] - 0.5 * Vec2(pl.dx[k], pl.dy[k]));
     }
   }
@@ -192,7 +193,7 @@ Diagnostics measure(const Solver& solver) {
       if (ps.phase[i] != kLiquid) continue;
       bool joined = false;
       for (uint32_t k = pl.start[i]; k < pl.start[i + 1] && !joined; ++k)
-        joined = ps.phase[pl.j[k]] == kLiquid && pl.dx[k] * pl.dx[k] + pl.dy[k] * pl.dy[k] < r2;
+        joined = ps.phase[pl.j[k]] == kLiquid && pl.inSupport(k) && pl.dx[k] * pl.dx[k] + pl.dy[k] * pl.dy[k] < r2;
       d.detachedLiquid += !joined;
     }
   }

@@ -2,6 +2,8 @@
 
 #include "droplet_sph/core/Analysis.hpp"
 
+#include <sys/resource.h>
+
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -70,9 +72,11 @@ bool Schedule::due(double t) {
 }
 
 void Recorder::observe(const Solver& solver) {
+  const auto begin = std::chrono::steady_clock::now();
   const double t = solver.time();
   if (rows_.due(t)) writeRow(measure(solver));
   if (writeFrames_ && frames_.due(t)) writeFrame(solver);
+  observeSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
 }
 
 void Recorder::recordNow(const Solver& solver) {
@@ -183,6 +187,17 @@ void Recorder::writeSummary(const Solver& solver, const std::string& status, con
   j << "  \"wall_time_s\": " << jsonNumber(wall) << ",\n";
   j << "  \"particle_steps_per_s\": "
     << jsonNumber(wall > 0 ? double(ps.nFluid) * solver.stepCount() / wall : 0.0) << ",\n";
+  // Where the wall time went (solver phases as Solver::timings() splits them; neighbours
+  // includes the periodic re-sort), and the peak memory of the process.
+  const StepTimings& tm = solver.timings();
+  j << "  \"time_split_s\": {\"integrate\": " << jsonNumber(tm.integrate) << ", \"ghosts\": " << jsonNumber(tm.ghosts)
+    << ", \"neighbours\": " << jsonNumber(tm.neighbours) << ", \"density_pressure\": " << jsonNumber(tm.density)
+    << ", \"surface_stress\": " << jsonNumber(tm.surfaceStress) << ", \"walls\": " << jsonNumber(tm.walls)
+    << ", \"forces\": " << jsonNumber(tm.forces) << ", \"time_step\": " << jsonNumber(tm.dt)
+    << ", \"diagnostics_output\": " << jsonNumber(observeSeconds_) << "},\n";
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  j << "  \"peak_rss_mib\": " << jsonNumber(usage.ru_maxrss / 1024.0) << ",\n";
   j << "  \"last_dt\": " << jsonNumber(solver.dt()) << ",\n";
   j << "  \"dt_limit\": " << jsonString(dtLimitName(solver.dtLimit())) << ",\n";
   for (const auto& [name, value] : caseMetrics(solver.scene(), history_))

@@ -43,6 +43,7 @@ Solver::Solver(const Scene& scene)
       alpha_[kGas][kSolid] = alpha_[kSolid][kGas] = scene_.wetting.alphaSG;
     }
   }
+  skin_ = scene_.skin * kernel_.support();
   wallLayers_ = static_cast<int>(std::ceil(kernel_.support() / scene_.dx - 1e-9));
   const double margin = (wallLayers_ + 1) * scene_.dx + kernel_.support();
   gridLo_ = Vec2(scene_.xmin - margin, scene_.ymin - margin);
@@ -182,6 +183,7 @@ void Solver::restore(const SolverState& s) {
   // Then the saved accelerations, step and wetting state again: the rebuild must not
   // replace them (it fed the speed filter a second sample of this time).
   wetting_.restore(s.wetting);
+  rebuildPairs_ = true;  // new positions
   evaluateForces();
   std::copy(s.a.begin(), s.a.end(), ps_.a.begin());
   dt_ = s.dt, dtLimit_ = s.dtLimit;
@@ -215,7 +217,10 @@ void Solver::step() {
   applyDomainMaps();
   checkState();
   lap(timings_.integrate);
-  if ((steps_ + 1) % scene_.sortInterval == 0) sortFluidByCell();
+  if ((steps_ + 1) % scene_.sortInterval == 0) {
+    sortFluidByCell();
+    rebuildPairs_ = true;  // the indices changed
+  }
   lap(timings_.neighbours);
   evaluateForces();
   lap = Lap();
@@ -234,9 +239,19 @@ void Solver::step() {
 
 void Solver::evaluateForces() {
   Lap lap;
-  buildGhosts();
+  // The pair list and the set of ghosts are kept while no particle has moved half the skin
+  // (PairList says why the result does not depend on when they are rebuilt).
+  const bool rebuild = rebuildPairs_ || movedPastSkin();
+  if (rebuild) selectGhosts();
+  updateGhosts();
   lap(timings_.ghosts);
-  findNeighbours();
+  if (rebuild) {
+    findNeighbours();
+    rAtBuild_.assign(ps_.r.begin(), ps_.r.begin() + ps_.nFluid);
+    rebuildPairs_ = false;
+  } else {
+    pairs_.refresh(ps_.r, kernel_);
+  }
   lap(timings_.neighbours);
   computeNumberDensity();
   computePressure();
@@ -321,8 +336,15 @@ size_t Solver::wallPenetrations() const {
 
 void Solver::sortFluidByCell() {
   const size_t n = ps_.nFluid;
+  // Cells of the kernel support (not the search grid's, which grows with the skin), so that
+  // the order, and with it every sum, is the same for any skin.
+  const double inv = 1.0 / kernel_.support();
+  const int nx = static_cast<int>(std::ceil((gridHi_.x() - gridLo_.x()) * inv));
+  auto cell = [&](const Vec2& p) {
+    return static_cast<int>((p.y() - gridLo_.y()) * inv) * nx + static_cast<int>((p.x() - gridLo_.x()) * inv);
+  };
   std::vector<std::pair<int, uint32_t>> key(n);
-  for (size_t i = 0; i < n; ++i) key[i] = {grid_.cellOf(ps_.r[i]), static_cast<uint32_t>(i)};
+  for (size_t i = 0; i < n; ++i) key[i] = {cell(ps_.r[i]), static_cast<uint32_t>(i)};
   std::stable_sort(key.begin(), key.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   auto permute = [&](auto& field) {
@@ -338,9 +360,21 @@ void Solver::sortFluidByCell() {
   permute(ps_.id);
 }
 
-void Solver::buildGhosts() {
+bool Solver::movedPastSkin() const {
+  if (skin_ <= 0.0) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  bool moved = false;
+#pragma omp parallel for schedule(static) reduction(|| : moved)
+  for (size_t i = 0; i < ps_.nFluid; ++i) moved = moved || (ps_.r[i] - rAtBuild_[i]).squaredNorm() > limit2;
+  return moved;
+}
+
+// Images of the fluid particles near a symmetry or periodic side: within the kernel support
+// of the wall particles that lie beyond that side (where it meets a wall), wallLayers_ dx
+// deep, plus the skin, so that every particle, wall ones included, has all its neighbours.
+void Solver::selectGhosts() {
   const Scene& s = scene_;
-  const double support = kernel_.support();
+  const double band = kernel_.support() + wallLayers_ * s.dx + skin_;
   const size_t base = ps_.nFluid + ps_.nWall;
   ps_.ghosts.clear();
   ps_.resize(base);
@@ -359,11 +393,11 @@ void Solver::buildGhosts() {
         of = sign * of + offset;
         ps_.ghosts.push_back(g);
       };
-      if (x - lo[axis] < support) {
+      if (x - lo[axis] < band) {
         if (s.boundary[2 * axis] == BoundaryType::Symmetry) add(-1.0, 2 * lo[axis]);
         if (s.boundary[2 * axis] == BoundaryType::Periodic) add(1.0, length);
       }
-      if (hi[axis] - x < support) {
+      if (hi[axis] - x < band) {
         if (s.boundary[2 * axis + 1] == BoundaryType::Symmetry) add(-1.0, 2 * hi[axis]);
         if (s.boundary[2 * axis + 1] == BoundaryType::Periodic) add(1.0, -length);
       }
@@ -374,6 +408,10 @@ void Solver::buildGhosts() {
   }
   ps_.nGhost = ps_.ghosts.size();
   ps_.resize(base + ps_.nGhost);
+}
+
+void Solver::updateGhosts() {
+  const size_t base = ps_.ghostBegin();
   for (size_t g = 0; g < ps_.nGhost; ++g) {
     const GhostMap& map = ps_.ghosts[g];
     const size_t k = base + g, src = map.source;
@@ -387,14 +425,14 @@ void Solver::buildGhosts() {
 }
 
 void Solver::findNeighbours() {
-  grid_.build(ps_.r, gridLo_, gridHi_, kernel_.support());
+  grid_.build(ps_.r, gridLo_, gridHi_, kernel_.support() + skin_);
   const size_t nF = ps_.nFluid;
   const ParticleSet& ps = ps_;
   // Fluid rows see everything; wall rows see only fluid (and fluid ghosts), unless walls
   // carry a stress from their temporary colour, which needs their wall neighbours too.
   const bool wallPairs = scene_.wetting.model == WettingProps::Model::Corrected &&
                          scene_.wetting.wallStress == WettingProps::WallStress::Colour;
-  pairBuilder_.build(ps_.r, nF + ps_.nWall, grid_, kernel_,
+  pairBuilder_.build(ps_.r, nF + ps_.nWall, grid_, kernel_, kernel_.support() + skin_,
                      [&](size_t i, int32_t j) { return i < nF || wallPairs || !ps.isWall(j); }, pairs_);
 }
 

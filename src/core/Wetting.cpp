@@ -24,8 +24,13 @@ std::vector<WallSide> wallSides(const Scene& scene) {
   return out;
 }
 
-std::vector<ContactLine> findContactLines(const ParticleSet& ps, const std::vector<WallSide>& walls,
-                                          double dx, std::vector<FirstLayer>* layers) {
+std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& scene,
+                                          const std::vector<WallSide>& walls, std::vector<FirstLayer>* layers) {
+  const double dx = scene.dx, band = kernelSupportInH(scene.kernel) * scene.h();
+  auto nearDomain = [&](const Vec2& p) {
+    return p.x() > scene.xmin - band && p.x() < scene.xmax + band && p.y() > scene.ymin - band &&
+           p.y() < scene.ymax + band;
+  };
   std::vector<ContactLine> lines;
   if (layers) layers->assign(walls.size(), FirstLayer{});
   struct Entry {
@@ -41,7 +46,8 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const std::vect
       if (h > -0.5 * dx && h < dx) layer.push_back({w.s(ps.r[i]), ps.phase[i]});
     };
     for (size_t i = 0; i < ps.nFluid; ++i) consider(i);
-    for (size_t i = ps.ghostBegin(); i < ps.size(); ++i) consider(i);
+    for (size_t i = ps.ghostBegin(); i < ps.size(); ++i)
+      if (nearDomain(ps.r[i])) consider(i);
     if (layer.empty()) continue;
     std::sort(layer.begin(), layer.end(), [](const Entry& a, const Entry& b) { return a.s < b.s; });
     const double gap = 2.0 * dx;
@@ -142,7 +148,7 @@ const ContactLine* nearestLine(const std::vector<ContactLine>& lines, int k, dou
 
 void Wetting::update(ParticleSet& ps, double time) {
   const WettingProps& wp = scene_.wetting;
-  lines_ = findContactLines(ps, walls_, scene_.dx, &layers_);
+  lines_ = findContactLines(ps, scene_, walls_, &layers_);
   // Contact-line speed from the base half-width of the wetted wall; the filter restarts
   // whenever the drop leaves the walls (or has not touched yet).
   const int wet = wettedWall(layers_);

@@ -13,9 +13,11 @@ using namespace droplet_sph;
 
 namespace {
 
+// Row i's neighbours within the kernel support (the list may hold a skin beyond it).
 std::vector<int32_t> row(const PairList& pl, size_t i) {
-  std::vector<int32_t> v(pl.j.begin() + pl.start[i], pl.j.begin() + pl.start[i + 1]);
-  std::sort(v.begin(), v.end());
+  std::vector<int32_t> v;
+  for (uint32_t k = pl.start[i]; k < pl.start[i + 1]; ++k)
+    if (pl.inSupport(k)) v.push_back(pl.j[k]);
   return v;
 }
 
@@ -30,7 +32,7 @@ TEST(CellList, EqualsBruteForceOnRandomPoints) {
   PairListBuilder builder;
   PairList pl;
   const size_t rows = 2500;  // rows are a prefix, candidates are all points
-  builder.build(r, rows, grid, k, [](size_t, int32_t) { return true; }, pl);
+  builder.build(r, rows, grid, k, k.support(), [](size_t, int32_t) { return true; }, pl);
   const auto ref = bruteForceNeighbours(r, rows, k.support());
   size_t total = 0;
   for (size_t i = 0; i < rows; ++i) {
@@ -45,6 +47,35 @@ TEST(CellList, EqualsBruteForceOnRandomPoints) {
     EXPECT_NEAR(pl.W[k2], k.W(d), 1e-12 * k.W(0));
     EXPECT_NEAR(pl.Fr[k2], k.dWdr(d) / d, 1e-12 * std::abs(pl.Fr[k2]));
   }
+}
+
+TEST(CellList, SkinPairsAreAscendingAndWeighNothing) {
+  // A radius 1.25 x the support: rows ascending (the canonical order), every pair within
+  // the radius present, and those beyond the support with W = F/r = 0 exactly.
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec2> r(2000);
+  for (auto& p : r) p = Vec2(u(rng), u(rng));
+  const Kernel k(KernelType::WendlandC2, 0.02);
+  const double radius = 1.25 * k.support();
+  CellGrid grid;
+  grid.build(r, Vec2(-0.01, -0.01), Vec2(1.01, 1.01), radius);
+  PairListBuilder builder;
+  PairList pl;
+  builder.build(r, r.size(), grid, k, radius, [](size_t, int32_t) { return true; }, pl);
+  const auto ref = bruteForceNeighbours(r, r.size(), radius);
+  size_t beyond = 0;
+  for (size_t i = 0; i < r.size(); ++i) {
+    const std::vector<int32_t> all(pl.j.begin() + pl.start[i], pl.j.begin() + pl.start[i + 1]);
+    ASSERT_EQ(all, ref[i]) << "row " << i;  // brute force gives ascending j too
+    for (uint32_t n = pl.start[i]; n < pl.start[i + 1]; ++n) {
+      if (pl.inSupport(n)) continue;
+      ++beyond;
+      ASSERT_EQ(pl.W[n], 0.0);
+      ASSERT_EQ(pl.Fr[n], 0.0);
+    }
+  }
+  EXPECT_GT(beyond, r.size());  // the skin holds pairs: ~0.56 of the support's count
 }
 
 TEST(CellList, SolverPairsEqualBruteForceWithWallsAndGhosts) {
@@ -77,6 +108,63 @@ time: {dt: adaptive, end: 1}
     }
     ASSERT_EQ(row(pl, i), ref) << "row " << i;
   }
+}
+
+}  // namespace
+
+namespace {
+
+// Runs `steps` steps at the given skin and returns the final state.
+SolverState runWithSkin(const std::string& yaml, double skin, int steps) {
+  Solver s(loadSceneText(yaml, {{"resolution.skin", std::to_string(skin)}}));
+  for (int i = 0; i < steps; ++i) s.step();
+  return s.state();
+}
+
+void expectBitIdentical(const SolverState& a, const SolverState& b) {
+  ASSERT_EQ(a.r.size(), b.r.size());
+  EXPECT_EQ(a.time, b.time);
+  EXPECT_EQ(a.dt, b.dt);
+  size_t differ = 0;
+  for (size_t i = 0; i < a.r.size(); ++i)
+    differ += a.r[i] != b.r[i] || a.v[i] != b.v[i] || a.a[i] != b.a[i] || a.id[i] != b.id[i];
+  EXPECT_EQ(differ, 0u) << "particles whose state differs in any bit";
+}
+
+TEST(CellList, ResultsDoNotDependOnTheSkin) {
+  // The skin only changes when the list is rebuilt, never the result (PairList): skin 0
+  // (rebuilt every step) and skin 0.3 (rebuilt when used up or after a re-sort) must give the
+  // same bits. Case 1: the corrected wetting model with surface tension, a symmetry plane and
+  // walls (relax60 at 0.5/25). Case 2: a drop flying through periodic sides (wraps) past a
+  // symmetry plane and a wall, re-sorted every 7 steps.
+  const std::string wetting = R"(
+name: skin_wetting
+domain: {xmin: 0, xmax: 0.5, ymin: 0, ymax: 0.5}
+resolution: {dx: 0.5/25, kernel: quintic, h_over_dx: 1.0}
+boundaries: {left: symmetry, right: free_slip, bottom: no_slip, top: free_slip}
+phases:
+  liquid: {rho0: 1, mu: 0.15, gamma: 7, c0: 20, background: 100}
+  gas:    {rho0: 1, mu: 0.15, gamma: 1.4, c0: 20, background: 100}
+fill: gas
+bodies: [{shape: circle, phase: liquid, center: [0, 0], radius: 0.25}]
+surface_tension: {alpha: 1}
+wetting: {model: corrected, theta_deg: 60}
+time: {dt: 7e-5, end: 1}
+)";
+  const std::string flying = R"(
+name: skin_periodic
+domain: {xmin: 0, xmax: 0.5, ymin: 0, ymax: 0.5}
+resolution: {dx: 0.5/25, kernel: wendland_c2, h_over_dx: 1.3, sort_interval: 7}
+boundaries: {left: symmetry, right: no_slip, bottom: periodic, top: periodic}
+phases:
+  liquid: {rho0: 1, mu: 0.01, c0: 10}
+  gas: {rho0: 0.5, mu: 0.01, c0: 10}
+fill: gas
+bodies: [{shape: circle, phase: liquid, center: [0.1, 0.25], radius: 0.12, velocity: [0.5, 0.8]}]
+time: {dt: adaptive, end: 1}
+)";
+  expectBitIdentical(runWithSkin(wetting, 0.0, 400), runWithSkin(wetting, 0.3, 400));
+  expectBitIdentical(runWithSkin(flying, 0.0, 300), runWithSkin(flying, 0.3, 300));
 }
 
 }  // namespace

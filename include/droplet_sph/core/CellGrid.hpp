@@ -1,4 +1,4 @@
-// Cell-list neighbour search (cell size = kernel support) and the per-step pair list.
+// Cell-list neighbour search (cell size = the search radius) and the pair list.
 #pragma once
 #include <cstdint>
 #include <vector>
@@ -39,30 +39,37 @@ private:
   std::vector<int32_t> cellOfParticle_;
 };
 
-// Pairs (i, j) with r_ij < support, for i in [0, nRows), in CSR form. Per pair:
-// j, W(r_ij), F/r = (dW/dr)/r_ij, and r_i - r_j.
+// Pairs (i, j) with r_ij < radius at the time of the build, for i in [0, nRows), in CSR
+// form, each row's j ascending. The radius is the kernel support plus a skin, so the list
+// stays valid while no particle has moved more than half the skin; refresh() recomputes
+// the geometry of every pair from the current positions: r_i - r_j, W(r_ij) and
+// F/r = (dW/dr)/r_ij, both exactly 0 beyond the support. Such a pair adds exactly nothing to
+// any sum, and the rows' order does not depend on when the list was built: a run gives the
+// same bits whether it rebuilds every step or only when the skin is used up.
 struct PairList {
   std::vector<uint32_t> start;  // [nRows + 1]
   std::vector<int32_t> j;
   std::vector<double> W, Fr, dx, dy;
+  double support2 = 0.0;  // kernel support squared
   size_t rows() const { return start.empty() ? 0 : start.size() - 1; }
   size_t pairs() const { return j.size(); }
+  bool inSupport(size_t k) const { return dx[k] * dx[k] + dy[k] * dy[k] < support2; }
+  void refresh(const std::vector<Vec2>& r, const Kernel& kernel);
 };
 
-// Builds the pair list for rows [0, nRows). `accept(i, j)` filters candidates (j != i
-// is always required). OpenMP over rows; each thread gathers into its own buffer.
+// Builds the pair list for rows [0, nRows) with the given radius (>= the kernel support),
+// then refreshes it. `accept(i, j)` filters candidates (j != i is always required). OpenMP
+// over rows; each thread gathers into its own buffer.
 class PairListBuilder {
 public:
   template <class Accept>
   void build(const std::vector<Vec2>& r, size_t nRows, const CellGrid& grid, const Kernel& kernel,
-             Accept&& accept, PairList& out);
+             double radius, Accept&& accept, PairList& out);
 
 private:
   // One per thread; aligned to a cache line so that the threads' push_backs do not false-share.
   struct alignas(64) Buffer {
     std::vector<int32_t> j;
-    std::vector<double> W, Fr, dx, dy;
-    void clear() { j.clear(); W.clear(); Fr.clear(); dx.clear(); dy.clear(); }
   };
   std::vector<Buffer> buffers_;
   std::vector<uint32_t> counts_;

@@ -3,42 +3,34 @@
 #include <omp.h>
 
 #include <algorithm>
-#include <cmath>
 
 namespace droplet_sph {
 
 template <class Accept>
 void PairListBuilder::build(const std::vector<Vec2>& r, size_t nRows, const CellGrid& grid,
-                            const Kernel& kernel, Accept&& accept, PairList& out) {
+                            const Kernel& kernel, double radius, Accept&& accept, PairList& out) {
   const int nThreads = omp_get_max_threads();
   if (static_cast<int>(buffers_.size()) < nThreads) buffers_.resize(nThreads);
   counts_.assign(nRows, 0);
-  const double support2 = kernel.support() * kernel.support();
+  const double radius2 = radius * radius;
   std::vector<size_t> rowBegin(nThreads + 1);
   for (int t = 0; t <= nThreads; ++t) rowBegin[t] = nRows * t / nThreads;
 
 #pragma omp parallel num_threads(nThreads)
   {
     const int t = omp_get_thread_num();
-    Buffer& b = buffers_[t];
+    std::vector<int32_t>& b = buffers_[t].j;
     b.clear();
     for (size_t i = rowBegin[t]; i < rowBegin[t + 1]; ++i) {
       const Vec2 ri = r[i];
-      uint32_t count = 0;
+      const size_t first = b.size();
       grid.forEachCandidate(ri, [&](int32_t j) {
         if (static_cast<size_t>(j) == i) return;
         const double ddx = ri.x() - r[j].x(), ddy = ri.y() - r[j].y();
-        const double d2 = ddx * ddx + ddy * ddy;
-        if (d2 >= support2 || !accept(i, j)) return;
-        const double d = std::sqrt(d2);
-        b.j.push_back(j);
-        b.W.push_back(kernel.W(d));
-        b.Fr.push_back(kernel.dWdr(d) / d);
-        b.dx.push_back(ddx);
-        b.dy.push_back(ddy);
-        ++count;
+        if (ddx * ddx + ddy * ddy < radius2 && accept(i, j)) b.push_back(j);
       });
-      counts_[i] = count;
+      std::sort(b.begin() + first, b.end());  // the canonical order (see PairList)
+      counts_[i] = static_cast<uint32_t>(b.size() - first);
     }
   }
   out.start.resize(nRows + 1);
@@ -53,14 +45,10 @@ void PairListBuilder::build(const std::vector<Vec2>& r, size_t nRows, const Cell
 #pragma omp parallel num_threads(nThreads)
   {
     const int t = omp_get_thread_num();
-    const Buffer& b = buffers_[t];
-    const size_t at = out.start[rowBegin[t]];
-    std::copy(b.j.begin(), b.j.end(), out.j.begin() + at);
-    std::copy(b.W.begin(), b.W.end(), out.W.begin() + at);
-    std::copy(b.Fr.begin(), b.Fr.end(), out.Fr.begin() + at);
-    std::copy(b.dx.begin(), b.dx.end(), out.dx.begin() + at);
-    std::copy(b.dy.begin(), b.dy.end(), out.dy.begin() + at);
+    const std::vector<int32_t>& b = buffers_[t].j;
+    std::copy(b.begin(), b.end(), out.j.begin() + out.start[rowBegin[t]]);
   }
+  out.refresh(r, kernel);
 }
 
 }  // namespace droplet_sph

@@ -63,6 +63,7 @@ private:
   bool haveInitial_ = false;
   Diagnostics initial_;
   std::chrono::steady_clock::time_point start_;
+  double observeSeconds_ = 0.0;  // wall time spent in diagnostics and output
 };
 
 }  // namespace droplet_sph

@@ -111,6 +111,10 @@ struct Scene {
   KernelType kernel = KernelType::QuinticSpline;
   double hOverDx = 1.0;
   int sortInterval = 25;  // steps between cell re-sorts of the particles
+  // Neighbour-list skin as a fraction of the kernel support: the list (radius support + skin)
+  // is rebuilt when a particle has moved half the skin since the last build, or after a
+  // re-sort. 0: rebuilt every step. Results are the same to the bit for any skin.
+  double skin = 0.1;
 
   std::array<BoundaryType, 4> boundary{BoundaryType::NoSlip, BoundaryType::NoSlip,
                                        BoundaryType::NoSlip, BoundaryType::NoSlip};

@@ -105,8 +105,10 @@ private:
   void applyDomainMaps();      // periodic wrap, reflection at symmetry planes
   void checkState() const;     // NaN / Inf / outside the domain -> BlowUpError
   void sortFluidByCell();      // periodic re-sort for memory locality
-  void buildGhosts();          // mirror and periodic images of fluid particles
-  void findNeighbours();       // cell grid + pair list
+  bool movedPastSkin() const;  // some fluid particle moved half the skin since the last build
+  void selectGhosts();         // which fluid particles have mirror / periodic images
+  void updateGhosts();         // the images' positions, velocities, masses, phases
+  void findNeighbours();       // cell grid + pair list (radius support + skin)
   void computeNumberDensity(); // sigma_i = sum_j W_ij, rho = m sigma (discrete eq. 5)
   void computePressure();      // Tait EOS, paper eq. 7 (with the "-1", see method.md)
   void copyToGhosts();         // sigma, rho, p of each ghost from its source
@@ -123,6 +125,9 @@ private:
   CellGrid grid_;
   PairListBuilder pairBuilder_;
   PairList pairs_;
+  double skin_ = 0.0;                // absolute, scene.skin x the kernel support
+  bool rebuildPairs_ = true;         // before the next force evaluation
+  std::vector<Vec2> rAtBuild_;       // fluid positions at the last pair-list build
   double sigma0_ = 0.0;
   double eta_[kNumPhases] = {0, 0, 0};
   double time_ = 0.0;

@@ -46,8 +46,11 @@ struct FirstLayer {
   size_t liquid = 0, total = 0;
   int majority() const { return 2 * liquid > total ? kLiquid : kGas; }  // kGas if empty
 };
-std::vector<ContactLine> findContactLines(const ParticleSet& ps, const std::vector<WallSide>& walls,
-                                          double dx, std::vector<FirstLayer>* layers = nullptr);
+// Ghosts count only within the kernel support outside the domain: the solver may keep
+// images a little farther out (its neighbour-list skin), and they must not change the result.
+std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& scene,
+                                          const std::vector<WallSide>& walls,
+                                          std::vector<FirstLayer>* layers = nullptr);
 
 // The wall with the most liquid in its first layer (-1 if none has any).
 int wettedWall(const std::vector<FirstLayer>& layers);
