@@ -1,0 +1,59 @@
+// Hard cases (issue 8) that are cheap enough for CI; the rest run in bench/hard_cases.sh
+// (results in bench/RESULTS.md). Each must stay finite and inside the walls, keep its mass,
+// and reach the exact equilibrium within the stated tolerance.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../core/TestUtil.hpp"
+
+using namespace droplet_sph;
+
+namespace {
+
+struct HardRun {
+  std::map<std::string, double> m;
+  size_t maxPenetrations = 0;
+  bool finite = true;
+};
+
+HardRun run(const std::string& file, const Overrides& o = {}) {
+  const Scene scene = loadSceneFile(test::sourcePath("config/scenes/hard/" + file), o);
+  std::vector<Diagnostics> history;
+  HardRun r;
+  r.m = test::runCaseMetrics(scene, nullptr, &history);  // throws BlowUpError on NaN / escape
+  for (const Diagnostics& d : history) {
+    r.maxPenetrations = std::max(r.maxPenetrations, d.wallPenetrations);
+    r.finite = r.finite && std::isfinite(d.kineticEnergyLiquid) && std::isfinite(d.maxSpeed);
+  }
+  std::cout << file << ": angle fit " << r.m.at("contact_angle_fit_deg") << " (exact "
+            << r.m.at("contact_angle_fit_deg_exact") << "), D/D0 " << r.m.at("spread_factor") << " (exact "
+            << r.m.at("spread_factor_exact") << ")\n";
+  return r;
+}
+
+TEST(HardCases, Coarse25Relax60) {
+  // relax60 at dx = 0.5/25 (12.5 particles per radius). Measured (bench): 61.2 degrees,
+  // D/D0 +1.7% of the exact cap (the same here). The resolution study (bench/RESULTS.md) holds the angle
+  // within 1.5 degrees from 0.5/45 on; at half that resolution 3 degrees and 4% are allowed.
+  const HardRun r = run("coarse25.yaml");
+  EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 60.0, 3.0);
+  EXPECT_NEAR(r.m.at("spread_factor") / r.m.at("spread_factor_exact"), 1.0, 0.04);
+  EXPECT_EQ(r.maxPenetrations, 0u);
+  EXPECT_TRUE(r.finite);
+}
+
+TEST(HardCases, Corner60ReachesTheCornerCap) {
+  // A quarter drop in the corner of two no-slip walls, 60 degrees on both, at dx = 0.5/30:
+  // the exact equilibrium (Analysis exactCornerCap) wets 0.2889 of each wall. Measured:
+  // 59.0 degrees, D/D0 +1.3% here; 56.0 degrees, +3.5% at 0.5/45 (bench, not monotone in dx).
+  // Tolerances 5 degrees and 6%: the 0.5/45 miss with room.
+  const HardRun r = run("corner60.yaml", {{"resolution.dx", "0.5/30"}});
+  EXPECT_NEAR(r.m.at("spread_factor_exact"), 0.2889 / 0.5, 0.01);  // the lattice area is ~1% off
+  EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 60.0, 5.0);
+  EXPECT_NEAR(r.m.at("spread_factor") / r.m.at("spread_factor_exact"), 1.0, 0.06);
+  EXPECT_EQ(r.maxPenetrations, 0u);
+  EXPECT_TRUE(r.finite);
+}
+
+}  // namespace
