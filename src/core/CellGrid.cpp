@@ -28,24 +28,35 @@ int CellGrid::cellOf(const Vec2& p) const { return cellY(p.y()) * nx_ + cellX(p.
 void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
   support2 = kernel.support() * kernel.support();
   const long nRows = static_cast<long>(rows());
-#pragma omp parallel for schedule(static)
-  for (long i = 0; i < nRows; ++i) {
-    const Vec2 ri = r[i];
-    for (uint32_t k = start[i]; k < start[i + 1]; ++k) {
-      const double ddx = ri.x() - r[j[k]].x(), ddy = ri.y() - r[j[k]].y();
-      const double d2 = ddx * ddx + ddy * ddy;
-      dx[k] = ddx;
-      dy[k] = ddy;
-      if (d2 < support2) {
+  const double norm = kernel.norm(), gradNorm = kernel.gradNorm(), invH = kernel.invH(), s2 = support2;
+  // Raw pointers, so that the loop keeps them in registers (the vectors' members would be
+  // reloaded after every store).
+  const uint32_t* __restrict row = start.data();
+  const int32_t* __restrict nb = j.data();
+  const Vec2* __restrict pos = r.data();
+  double* __restrict wOut = W.data();
+  double* __restrict frOut = Fr.data();
+  kernel.withShape([&](auto shape) {
+    // Dynamic: rows differ in cost (wall rows see only fluid), and a static split of the
+    // cell-sorted rows gives one thread the drop and the other the gas (measured: 1.1x
+    // instead of 1.8x on two threads).
+#pragma omp parallel for schedule(dynamic, 128)
+    for (long i = 0; i < nRows; ++i) {
+      const double xi = pos[i].x(), yi = pos[i].y();
+      for (uint32_t k = row[i]; k < row[i + 1]; ++k) {
+        const double ddx = xi - pos[nb[k]].x(), ddy = yi - pos[nb[k]].y();
+        const double d2 = ddx * ddx + ddy * ddy;
+        // The shape is 0 beyond the support anyway; the explicit test makes "in the support"
+        // mean exactly |r_ij|^2 < support2.
         const double d = std::sqrt(d2);
-        W[k] = kernel.W(d);
-        Fr[k] = kernel.dWdr(d) / d;
-      } else {
-        W[k] = 0.0;
-        Fr[k] = 0.0;
+        double w, dw;
+        shape(d * invH, w, dw);
+        const bool in = d2 < s2;
+        wOut[k] = in ? norm * w : 0.0;
+        frOut[k] = in ? gradNorm * dw / d : 0.0;
       }
     }
-  }
+  });
 }
 
 std::vector<std::vector<int32_t>> bruteForceNeighbours(const std::vector<Vec2>& r, size_t nRows,

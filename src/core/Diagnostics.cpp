@@ -72,9 +72,9 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
     if (ps.phase[i] != kLiquid) continue;
     for (uint32_t k = pl.start[i]; k < pl.start[i + 1]; ++k) {
       const int32_t j = pl.j[k];
-      if (ps.phase[j] != kGas || !pl.inSupport(k) || pl.dx[k] * pl.dx[k] + pl.dy[k] * pl.dy[k] > 2.25 * dx * dx)
-        continue;
-      pts.push_back(ps.r[i] - 0.5 * Vec2(pl.dx[k], pl.dy[k]));
+      const Vec2 rij = ps.r[i] - ps.r[j];
+      if (ps.phase[j] != kGas || rij.squaredNorm() >= pl.support2 || rij.squaredNorm() > 2.25 * dx * dx) continue;
+      pts.push_back(ps.r[i] - 0.5 * rij);
     }
   }
   const size_t nReal = pts.size();
@@ -193,7 +193,7 @@ Diagnostics measure(const Solver& solver) {
       if (ps.phase[i] != kLiquid) continue;
       bool joined = false;
       for (uint32_t k = pl.start[i]; k < pl.start[i + 1] && !joined; ++k)
-        joined = ps.phase[pl.j[k]] == kLiquid && pl.inSupport(k) && pl.dx[k] * pl.dx[k] + pl.dy[k] * pl.dy[k] < r2;
+        joined = ps.phase[pl.j[k]] == kLiquid && (ps.r[i] - ps.r[pl.j[k]]).squaredNorm() < std::min(r2, pl.support2);
       d.detachedLiquid += !joined;
     }
   }

@@ -192,9 +192,10 @@ void Recorder::writeSummary(const Solver& solver, const std::string& status, con
   const StepTimings& tm = solver.timings();
   j << "  \"time_split_s\": {\"integrate\": " << jsonNumber(tm.integrate) << ", \"ghosts\": " << jsonNumber(tm.ghosts)
     << ", \"neighbours\": " << jsonNumber(tm.neighbours) << ", \"density_pressure\": " << jsonNumber(tm.density)
-    << ", \"surface_stress\": " << jsonNumber(tm.surfaceStress) << ", \"walls\": " << jsonNumber(tm.walls)
+    << ", \"wetting\": " << jsonNumber(tm.wetting) << ", \"surface_stress\": " << jsonNumber(tm.surfaceStress) << ", \"walls\": " << jsonNumber(tm.walls)
     << ", \"forces\": " << jsonNumber(tm.forces) << ", \"time_step\": " << jsonNumber(tm.dt)
     << ", \"diagnostics_output\": " << jsonNumber(observeSeconds_) << "},\n";
+  j << "  \"pair_list_builds\": " << solver.pairListBuilds() << ",\n";
   rusage usage{};
   getrusage(RUSAGE_SELF, &usage);
   j << "  \"peak_rss_mib\": " << jsonNumber(usage.ru_maxrss / 1024.0) << ",\n";

@@ -249,6 +249,7 @@ void Solver::evaluateForces() {
     findNeighbours();
     rAtBuild_.assign(ps_.r.begin(), ps_.r.begin() + ps_.nFluid);
     rebuildPairs_ = false;
+    ++pairListBuilds_;
   } else {
     pairs_.refresh(ps_.r, kernel_);
   }
@@ -257,6 +258,9 @@ void Solver::evaluateForces() {
   computePressure();
   copyToGhosts();
   lap(timings_.density);
+  // Contact lines, the angle law and the wall colours (eq. 13) first: the stress uses them.
+  if (scene_.surfaceTension.on && scene_.wetting.model != WettingProps::Model::None) wetting_.update(ps_, time_);
+  lap(timings_.wetting);
   computeSurfaceTension();
   lap(timings_.surfaceStress);
   extrapolateWalls();
@@ -476,7 +480,6 @@ void Solver::computeSurfaceTension() {
   if (!scene_.surfaceTension.on) return;
   const WettingProps& wp = scene_.wetting;
   const bool corrected = wp.model == WettingProps::Model::Corrected;
-  if (wp.model != WettingProps::Model::None) wetting_.update(ps_, time_);
   // Walls carry their own tensor in the three-phase model (Pi^sl + Pi^sg) and, as an
   // option, from their temporary colour in the corrected one; otherwise Pi_wall = 0.
   const bool wallRows = wp.model == WettingProps::Model::ThreePhase ||
@@ -509,7 +512,7 @@ void Solver::extrapolateWalls() {
       const double W = pairs_.W[k];
       sumW += W;
       sumPW += ps_.p[f] * W;
-      sumRhoRW += ps_.rho[f] * W * Vec2(pairs_.dx[k], pairs_.dy[k]);
+      sumRhoRW += ps_.rho[f] * W * (ps_.r[w] - ps_.r[f]);
       sumVW += W * ps_.v[f];
     }
     if (sumW > 0.0) {
@@ -535,34 +538,53 @@ void Solver::computeAccelerations() {
   // Corrected model: a wall neighbour takes the fluid particle's own tensor (see WettingProps).
   const bool mirrorWall = scene_.wetting.model == WettingProps::Model::Corrected &&
                           scene_.wetting.wallStress == WettingProps::WallStress::Mirror;
+  // Per particle once rather than per pair: 1/sigma^2 and p/sigma^2.
+  const size_t n = ps_.size();
+  invS2_.resize(n);
+  pTerm_.resize(n);
 #pragma omp parallel for schedule(static)
+  for (size_t k = 0; k < n; ++k) {
+    invS2_[k] = 1.0 / (ps_.sigma[k] * ps_.sigma[k]);
+    pTerm_[k] = ps_.p[k] * invS2_[k];
+  }
+  // The pair viscosity by phases: the harmonic mean of two fluids; a wall pair the fluid's own.
+  double etaPair[kNumPhases][kNumPhases];
+  for (int a = 0; a < kNumPhases; ++a)
+    for (int b = 0; b < kNumPhases; ++b) {
+      const double ea = eta_[a], eb = eta_[b];
+      etaPair[a][b] = b == kSolid ? ea : ea + eb > 0.0 ? 2.0 * ea * eb / (ea + eb) : 0.0;
+    }
+  const uint32_t* __restrict start = pairs_.start.data();
+  const int32_t* __restrict nb = pairs_.j.data();
+  const double* __restrict fr = pairs_.Fr.data();
+  const double* __restrict invS2 = invS2_.data();
+  const double* __restrict pTerm = pTerm_.data();
+  const Vec2* __restrict r = ps_.r.data();
+  const Vec2* __restrict v = ps_.v.data();
+  const int32_t* __restrict phase = ps_.phase.data();
+  const uint8_t* __restrict noSlip = ps_.noSlip.data();
+  const uint8_t* __restrict hasPi = ps_.hasPi.data();
+  const Sym2* __restrict Pi = ps_.Pi.data();
+// Dynamic: interface rows cost more, and they sit together in the cell-sorted order.
+#pragma omp parallel for schedule(dynamic, 128)
   for (size_t i = 0; i < ps_.nFluid; ++i) {
-    const double invS2i = 1.0 / (ps_.sigma[i] * ps_.sigma[i]);
-    const double pTermI = ps_.p[i] * invS2i;
-    const double etaI = eta_[ps_.phase[i]];
-    const Vec2 vi = ps_.v[i];
-    const bool piI = surfaceTension && ps_.hasPi[i];
-    const Sym2 piTermI = ps_.Pi[i] * invS2i;
+    const double invS2i = invS2[i], pTermI = pTerm[i];
+    const double* etaI = etaPair[phase[i]];
+    const Vec2 ri = r[i], vi = v[i];
+    const bool piI = surfaceTension && hasPi[i];
+    const Sym2 piTermI = Pi[i] * invS2i;
     Vec2 force = Vec2::Zero();
-    for (uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
-      const int32_t j = pairs_.j[k];
-      const double Fr = pairs_.Fr[k];
-      const double invS2j = 1.0 / (ps_.sigma[j] * ps_.sigma[j]);
-      const Vec2 dr(pairs_.dx[k], pairs_.dy[k]);
-      force -= (pTermI + ps_.p[j] * invS2j) * Fr * dr;
-      if (surfaceTension && (piI || ps_.hasPi[j])) {
-        const Sym2& piJ = mirrorWall && ps_.phase[j] == kSolid ? ps_.Pi[i] : ps_.Pi[j];
-        force += Fr * ((piTermI + piJ * invS2j) * dr);
+    for (uint32_t k = start[i]; k < start[i + 1]; ++k) {
+      const int32_t j = nb[k];
+      const double Fr = fr[k];
+      const Vec2 dr = ri - r[j];
+      force -= (pTermI + pTerm[j]) * Fr * dr;
+      if (surfaceTension && (piI || hasPi[j])) {
+        const Sym2& piJ = mirrorWall && phase[j] == kSolid ? Pi[i] : Pi[j];
+        force += Fr * ((piTermI + piJ * invS2[j]) * dr);
       }
-      double etaIJ;
-      if (ps_.phase[j] == kSolid) {
-        if (!ps_.noSlip[j]) continue;
-        etaIJ = etaI;
-      } else {
-        const double etaJ = eta_[ps_.phase[j]];
-        etaIJ = etaI + etaJ > 0.0 ? 2.0 * etaI * etaJ / (etaI + etaJ) : 0.0;
-      }
-      force += etaIJ * (invS2i + invS2j) * Fr * (vi - ps_.v[j]);
+      if (phase[j] == kSolid && !noSlip[j]) continue;  // free-slip wall: no viscous part
+      force += etaI[phase[j]] * (invS2i + invS2[j]) * Fr * (vi - v[j]);
     }
     ps_.a[i] = force / ps_.m[i] + g;
   }

@@ -7,7 +7,7 @@ size_t computeSurfaceStress(const PairList& pairs, const PairCoefficients& alpha
   // Below this |gradC| (in units of 1/h) the normal is undefined: skip that pair of colours.
   const double tiny = 1e-6 / h;
   size_t count = 0;
-#pragma omp parallel for schedule(static) reduction(+ : count)
+#pragma omp parallel for schedule(dynamic, 128) reduction(+ : count)  // rows differ in cost
   for (size_t i = 0; i < nRows; ++i) {
     const int32_t k = ps.colour[i];
     Vec2 grad[kNumPhases] = {Vec2::Zero(), Vec2::Zero(), Vec2::Zero()};
@@ -17,7 +17,7 @@ size_t computeSurfaceStress(const PairList& pairs, const PairCoefficients& alpha
       const int32_t l = ps.colour[j];
       if (l == k || alpha[k][l] == 0.0) continue;  // C_j = 0 for this pair (and C_i = 0 always)
       other = true;
-      grad[l] += pairs.Fr[n] / (ps.sigma[j] * ps.sigma[j]) * Vec2(pairs.dx[n], pairs.dy[n]);
+      grad[l] += pairs.Fr[n] / (ps.sigma[j] * ps.sigma[j]) * (ps.r[i] - ps.r[j]);
     }
     const int32_t otherFluid = k == kLiquid ? kGas : kLiquid;
     ps.gradC[i] = ps.sigma[i] * grad[otherFluid];

@@ -31,16 +31,18 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
     return p.x() > scene.xmin - band && p.x() < scene.xmax + band && p.y() > scene.ymin - band &&
            p.y() < scene.ymax + band;
   };
-  std::vector<ContactLine> lines;
   if (layers) layers->assign(walls.size(), FirstLayer{});
   struct Entry {
     double s;
     int phase;
   };
-  std::vector<Entry> layer;
+  // The walls are independent: one per thread, the lines gathered in wall order after.
+  std::vector<std::vector<ContactLine>> perWall(walls.size());
+#pragma omp parallel for schedule(dynamic, 1)
   for (size_t k = 0; k < walls.size(); ++k) {
     const WallSide& w = walls[k];
-    layer.clear();
+    std::vector<ContactLine>& lines = perWall[k];
+    std::vector<Entry> layer;
     auto consider = [&](size_t i) {
       const double h = w.height(ps.r[i]);
       if (h > -0.5 * dx && h < dx) layer.push_back({w.s(ps.r[i]), ps.phase[i]});
@@ -71,6 +73,8 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
     }
     if (layers) (*layers)[k] = {liquid, layer.size()};
   }
+  std::vector<ContactLine> lines;
+  for (const auto& l : perWall) lines.insert(lines.end(), l.begin(), l.end());
   return lines;
 }
 
@@ -165,6 +169,7 @@ void Wetting::update(ParticleSet& ps, double time) {
   // Eq. 13 as a half-plane test: a wall particle is liquid if it lies on the liquid side of
   // the extended profile through the nearest triple point of its wall; with no triple point
   // on that wall it takes the wall's first-layer majority (gas when the drop does not touch).
+#pragma omp parallel for schedule(static)
   for (size_t i = ps.wallBegin(); i < ps.ghostBegin(); ++i) {
     int k = -1;
     double depth = 0.0;
@@ -188,6 +193,7 @@ void Wetting::correctNormals(ParticleSet& ps) const {
   if (wp.model != WettingProps::Model::Corrected || !wp.normalCorrection || lines_.empty()) return;
   const double dx = scene_.dx, alpha = scene_.surfaceTension.alpha;
   const double tiny = 1e-6 / (scene_.hOverDx * dx);
+#pragma omp parallel for schedule(static)
   for (size_t i = 0; i < ps.nFluid; ++i) {
     for (size_t k = 0; k < walls_.size(); ++k) {
       const double h = walls_[k].height(ps.r[i]);

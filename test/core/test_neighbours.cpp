@@ -13,11 +13,15 @@ using namespace droplet_sph;
 
 namespace {
 
+bool inSupport(const PairList& pl, const std::vector<Vec2>& r, size_t i, size_t k) {
+  return (r[i] - r[pl.j[k]]).squaredNorm() < pl.support2;
+}
+
 // Row i's neighbours within the kernel support (the list may hold a skin beyond it).
-std::vector<int32_t> row(const PairList& pl, size_t i) {
+std::vector<int32_t> row(const PairList& pl, const std::vector<Vec2>& r, size_t i) {
   std::vector<int32_t> v;
   for (uint32_t k = pl.start[i]; k < pl.start[i + 1]; ++k)
-    if (pl.inSupport(k)) v.push_back(pl.j[k]);
+    if (inSupport(pl, r, i, k)) v.push_back(pl.j[k]);
   return v;
 }
 
@@ -36,17 +40,17 @@ TEST(CellList, EqualsBruteForceOnRandomPoints) {
   const auto ref = bruteForceNeighbours(r, rows, k.support());
   size_t total = 0;
   for (size_t i = 0; i < rows; ++i) {
-    ASSERT_EQ(row(pl, i), ref[i]) << "row " << i;
+    ASSERT_EQ(row(pl, r, i), ref[i]) << "row " << i;
     total += ref[i].size();
   }
   EXPECT_GT(total, rows * 10);  // the check is not vacuous: ~27 neighbours each
   // Stored pair data are the kernel at the pair's distance.
-  for (size_t k2 = 0; k2 < pl.pairs(); k2 += 97) {
-    const double d = std::hypot(pl.dx[k2], pl.dy[k2]);
-    // hypot and the builder's sqrt may differ in the last bit of d.
+  for (size_t i = 0; i < rows; i += 7)
+    for (uint32_t k2 = pl.start[i]; k2 < pl.start[i + 1]; ++k2) {
+    const double d = (r[i] - r[pl.j[k2]]).norm();
     EXPECT_NEAR(pl.W[k2], k.W(d), 1e-12 * k.W(0));
     EXPECT_NEAR(pl.Fr[k2], k.dWdr(d) / d, 1e-12 * std::abs(pl.Fr[k2]));
-  }
+    }
 }
 
 TEST(CellList, SkinPairsAreAscendingAndWeighNothing) {
@@ -69,7 +73,7 @@ TEST(CellList, SkinPairsAreAscendingAndWeighNothing) {
     const std::vector<int32_t> all(pl.j.begin() + pl.start[i], pl.j.begin() + pl.start[i + 1]);
     ASSERT_EQ(all, ref[i]) << "row " << i;  // brute force gives ascending j too
     for (uint32_t n = pl.start[i]; n < pl.start[i + 1]; ++n) {
-      if (pl.inSupport(n)) continue;
+      if (inSupport(pl, r, i, n)) continue;
       ++beyond;
       ASSERT_EQ(pl.W[n], 0.0);
       ASSERT_EQ(pl.Fr[n], 0.0);
@@ -106,7 +110,7 @@ time: {dt: adaptive, end: 1}
       if (j == i || (ps.isWall(i) && ps.isWall(j))) continue;
       if ((ps.r[i] - ps.r[j]).squaredNorm() < rc * rc) ref.push_back(static_cast<int32_t>(j));
     }
-    ASSERT_EQ(row(pl, i), ref) << "row " << i;
+    ASSERT_EQ(row(pl, ps.r, i), ref) << "row " << i;
   }
 }
 

@@ -42,18 +42,18 @@ private:
 // Pairs (i, j) with r_ij < radius at the time of the build, for i in [0, nRows), in CSR
 // form, each row's j ascending. The radius is the kernel support plus a skin, so the list
 // stays valid while no particle has moved more than half the skin; refresh() recomputes
-// the geometry of every pair from the current positions: r_i - r_j, W(r_ij) and
-// F/r = (dW/dr)/r_ij, both exactly 0 beyond the support. Such a pair adds exactly nothing to
+// the kernel of every pair from the current positions: W(r_ij) and F/r = (dW/dr)/r_ij, both
+// exactly 0 beyond the support (r_i - r_j the passes take from the positions themselves:
+// cheaper than storing it). Such a pair adds exactly nothing to
 // any sum, and the rows' order does not depend on when the list was built: a run gives the
 // same bits whether it rebuilds every step or only when the skin is used up.
 struct PairList {
   std::vector<uint32_t> start;  // [nRows + 1]
   std::vector<int32_t> j;
-  std::vector<double> W, Fr, dx, dy;
+  std::vector<double> W, Fr;
   double support2 = 0.0;  // kernel support squared
   size_t rows() const { return start.empty() ? 0 : start.size() - 1; }
   size_t pairs() const { return j.size(); }
-  bool inSupport(size_t k) const { return dx[k] * dx[k] + dy[k] * dy[k] < support2; }
   void refresh(const std::vector<Vec2>& r, const Kernel& kernel);
 };
 

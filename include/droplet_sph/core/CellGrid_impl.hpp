@@ -40,8 +40,6 @@ void PairListBuilder::build(const std::vector<Vec2>& r, size_t nRows, const Cell
   out.j.resize(total);
   out.W.resize(total);
   out.Fr.resize(total);
-  out.dx.resize(total);
-  out.dy.resize(total);
 #pragma omp parallel num_threads(nThreads)
   {
     const int t = omp_get_thread_num();

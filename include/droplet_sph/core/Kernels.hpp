@@ -1,68 +1,73 @@
 // Smoothing kernels, normalised in 2D: integral of W over the plane is 1.
 // W(r) and dW/dr(r) (called F in the Hu-Adams notation, F <= 0).
 #pragma once
+#include <algorithm>
 #include <string>
 
 namespace droplet_sph {
 
 enum class KernelType { QuinticSpline, WendlandC2, WendlandC4 };
 
+// The kernel shapes in q = r / h before normalisation: w(q) and dw/dq together, zero at and
+// beyond the support, without branches (the pair list evaluates them for every pair).
+namespace shape {
+// Morris 1997 quintic spline, support 3h.
+struct Quintic {
+  void operator()(double q, double& w, double& dw) const {
+    const double a = std::max(3.0 - q, 0.0), b = std::max(2.0 - q, 0.0), c = std::max(1.0 - q, 0.0);
+    const double a4 = a * a * a * a, b4 = b * b * b * b, c4 = c * c * c * c;
+    w = a4 * a - 6.0 * (b4 * b) + 15.0 * (c4 * c);
+    dw = -5.0 * a4 + 30.0 * b4 - 75.0 * c4;
+  }
+};
+// Wendland C2 in 2D, support 2h.
+struct WendlandC2 {
+  void operator()(double q, double& w, double& dw) const {
+    const double a = std::max(1.0 - 0.5 * q, 0.0), a3 = a * a * a;
+    w = a3 * a * (2.0 * q + 1.0);
+    dw = -5.0 * q * a3;
+  }
+};
+// Wendland C4 in 2D, support 2h.
+struct WendlandC4 {
+  void operator()(double q, double& w, double& dw) const {
+    const double a = std::max(1.0 - 0.5 * q, 0.0), a5 = a * a * a * a * a;
+    w = a5 * a * (35.0 / 12.0 * q * q + 3.0 * q + 1.0);
+    dw = -(7.0 / 3.0) * q * (5.0 * q + 2.0) * a5;
+  }
+};
+}  // namespace shape
+
 class Kernel {
 public:
   Kernel(KernelType type, double h);
 
+  // Calls f(shape) with this kernel's shape functor, so that a loop over pairs can be
+  // compiled once per kernel type.
+  template <class F>
+  decltype(auto) withShape(F&& f) const {
+    switch (type_) {
+      case KernelType::WendlandC2: return f(shape::WendlandC2{});
+      case KernelType::WendlandC4: return f(shape::WendlandC4{});
+      case KernelType::QuinticSpline: break;
+    }
+    return f(shape::Quintic{});
+  }
   // Kernel value at distance r (zero at and beyond the support).
   double W(double r) const {
-    const double q = r * invH_;
-    switch (type_) {
-      case KernelType::QuinticSpline: {
-        // Morris 1997 quintic spline, support 3h.
-        const double a = 3.0 - q, b = 2.0 - q, c = 1.0 - q;
-        double w = 0.0;
-        if (q < 3.0) w += a * a * a * a * a;
-        if (q < 2.0) w -= 6.0 * b * b * b * b * b;
-        if (q < 1.0) w += 15.0 * c * c * c * c * c;
-        return norm_ * w;
-      }
-      case KernelType::WendlandC2: {
-        if (q >= 2.0) return 0.0;
-        const double a = 1.0 - 0.5 * q, a2 = a * a;
-        return norm_ * a2 * a2 * (2.0 * q + 1.0);
-      }
-      case KernelType::WendlandC4: {
-        if (q >= 2.0) return 0.0;
-        const double a = 1.0 - 0.5 * q, a2 = a * a;
-        return norm_ * a2 * a2 * a2 * (35.0 / 12.0 * q * q + 3.0 * q + 1.0);
-      }
-    }
-    return 0.0;
+    double w = 0.0, dw = 0.0;
+    withShape([&](auto s) { s(r * invH_, w, dw); });
+    return norm_ * w;
   }
-
   // dW/dr at distance r (<= 0).
   double dWdr(double r) const {
-    const double q = r * invH_;
-    switch (type_) {
-      case KernelType::QuinticSpline: {
-        const double a = 3.0 - q, b = 2.0 - q, c = 1.0 - q;
-        double d = 0.0;
-        if (q < 3.0) d -= 5.0 * a * a * a * a;
-        if (q < 2.0) d += 30.0 * b * b * b * b;
-        if (q < 1.0) d -= 75.0 * c * c * c * c;
-        return norm_ * invH_ * d;
-      }
-      case KernelType::WendlandC2: {
-        if (q >= 2.0) return 0.0;
-        const double a = 1.0 - 0.5 * q;
-        return -5.0 * norm_ * invH_ * q * a * a * a;
-      }
-      case KernelType::WendlandC4: {
-        if (q >= 2.0) return 0.0;
-        const double a = 1.0 - 0.5 * q, a5 = a * a * a * a * a;
-        return -(7.0 / 3.0) * norm_ * invH_ * q * (5.0 * q + 2.0) * a5;
-      }
-    }
-    return 0.0;
+    double w = 0.0, dw = 0.0;
+    withShape([&](auto s) { s(r * invH_, w, dw); });
+    return gradNorm() * dw;
   }
+  double norm() const { return norm_; }               // W = norm w(q)
+  double gradNorm() const { return norm_ * invH_; }   // dW/dr = gradNorm dw/dq
+  double invH() const { return invH_; }
 
   double h() const { return h_; }
   double support() const { return support_; }  // radius beyond which W = 0

@@ -26,10 +26,10 @@ const char* dtLimitName(DtLimit l);
 
 // Wall-clock seconds spent in each part of the step, summed over the run.
 struct StepTimings {
-  double integrate = 0, ghosts = 0, neighbours = 0, density = 0, surfaceStress = 0, walls = 0,
-         forces = 0, dt = 0;
+  double integrate = 0, ghosts = 0, neighbours = 0, density = 0, wetting = 0, surfaceStress = 0,
+         walls = 0, forces = 0, dt = 0;
   double total() const {
-    return integrate + ghosts + neighbours + density + surfaceStress + walls + forces + dt;
+    return integrate + ghosts + neighbours + density + wetting + surfaceStress + walls + forces + dt;
   }
 };
 
@@ -79,6 +79,8 @@ public:
   // Fluid particles that lie beyond a wall surface (should stay 0).
   size_t wallPenetrations() const;
   const StepTimings& timings() const { return timings_; }
+  // Pair-list (and ghost-set) builds so far; the steps in between only refresh the list.
+  long pairListBuilds() const { return pairListBuilds_; }
   // Fluid particles that carry a surface stress this step (0 without surface tension).
   size_t interfaceParticles() const { return interfaceParticles_; }
   // The wetting state: wall sides, contact lines (corrected model: every step), theta_D.
@@ -112,7 +114,7 @@ private:
   void computeNumberDensity(); // sigma_i = sum_j W_ij, rho = m sigma (discrete eq. 5)
   void computePressure();      // Tait EOS, paper eq. 7 (with the "-1", see method.md)
   void copyToGhosts();         // sigma, rho, p of each ghost from its source
-  void computeSurfaceTension(); // wall colours (eq. 13), stress tensor (eqs. 9-11), normals (eq. 12)
+  void computeSurfaceTension(); // stress tensor (eqs. 9-11), contact-line normals (eq. 12)
   void extrapolateWalls();     // Adami et al. 2012 wall pressure and velocity
   void computeAccelerations(); // momentum, paper eq. 6: pressure + viscous + body force
   double chooseTimeStep();     // fixed, capped by the adaptive limits
@@ -127,7 +129,9 @@ private:
   PairList pairs_;
   double skin_ = 0.0;                // absolute, scene.skin x the kernel support
   bool rebuildPairs_ = true;         // before the next force evaluation
+  long pairListBuilds_ = 0;
   std::vector<Vec2> rAtBuild_;       // fluid positions at the last pair-list build
+  std::vector<double> invS2_, pTerm_;  // per particle 1/sigma^2, p/sigma^2 (force pass scratch)
   double sigma0_ = 0.0;
   double eta_[kNumPhases] = {0, 0, 0};
   double time_ = 0.0;

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Speed against error (issue 7; not run in CI). Five cases at three resolutions each, with
+# two kernel / h choices (quintic h = dx, support 3 dx; Wendland C2 h = 1.3 dx, support 2.6 dx):
+#   rod        oscillating drop (rod.yaml), dx = 0.5/20, 0.5/30, 0.5/45: period vs inviscid 0.2945
+#   laplace    static drop (laplace.yaml), dx = 1/30, 1/40, 1/60: pressure jump vs alpha/R
+#   relax60    corrected model (relax60.yaml), dx = 0.5/30, 0.5/45, 0.5/65: final angle vs 60,
+#              D/D0 vs the exact cap
+#   relax60_3p the same with three_phase (Young 60 degrees)
+#   impact90   water impact at 90 degrees (impact_water.yaml), 35, 50, 70 across: max D/D0 vs
+#              eq. 15 (the h* > delta branch: in 2D h* > delta, method.md 5)
+# One thread per run, JOBS runs at a time (default 2, the cores here: every run then has one
+# core and shares the memory bus with one other, the same for all). About 25 minutes on 2 cores.
+# Writes bench/speed_vs_error.csv and bench/speed_vs_error.png, prints the table for
+# bench/RESULTS.md.
+#   bash bench/speed_vs_error.sh [JOBS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+JOBS=${1:-2}
+[[ -x build/devel/lib/droplet_sph/droplet_sph_run ]] || bash scripts/build.sh
+OUT=bench/out/speed_vs_error
+mkdir -p "$OUT/bin"
+# A private copy of the binaries, so that rebuilding build/ during the runs changes nothing.
+cp build/devel/lib/droplet_sph/droplet_sph_run build/devel/lib/libdroplet_sph_core.so "$OUT/bin/"
+run_case() {
+  local name=$1
+  shift
+  LD_LIBRARY_PATH=$OUT/bin "$OUT/bin/droplet_sph_run" "$@" --out "$OUT/$name" --threads 1 \
+    --set output.frames=false > "$OUT/$name.log" 2>&1 || echo "$name: exit $? (see $OUT/$name.log)"
+}
+export -f run_case; export OUT
+{
+  for k in "quintic 1.0" "wendland_c2 1.3"; do
+    set -- $k
+    kern="--set resolution.kernel=$1 --set resolution.h_over_dx=$2"
+    # Longest first, so that the two job slots stay busy to the end.
+    for n in 65 45 30; do
+      echo "relax60_$1_$n config/scenes/relax60.yaml --set resolution.dx=0.5/$n $kern"
+      echo "relax60_3p_$1_$n config/scenes/relax60.yaml --set wetting.model=three_phase --set resolution.dx=0.5/$n $kern"
+    done
+    for n in 70 50 35; do
+      echo "impact90_$1_$n config/scenes/impact_water.yaml --set wetting.theta_deg=90 --set time.end=1.4e-3 --set resolution.dx=1125e-6/$n $kern"
+    done
+    for n in 45 30 20; do echo "rod_$1_$n config/scenes/rod.yaml --set resolution.dx=0.5/$n $kern"; done
+    for n in 60 40 30; do echo "laplace_$1_$n config/scenes/laplace.yaml --set resolution.dx=1/$n $kern"; done
+  done
+} | xargs -P "$JOBS" -I{} bash -c 'run_case {}'
+/usr/bin/python3 bench/speed_vs_error.py "$OUT"
