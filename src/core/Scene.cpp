@@ -260,8 +260,8 @@ Scene buildScene(const YAML::Node& root) {
     s.kernel = kernelTypeFromName(
         r.text("kernel", std::string("quintic"), {"quintic", "wendland_c2", "wendland_c4"}));
     s.hOverDx = r.number("h_over_dx", 1.0, 0.5, 3.0);
-    s.sortInterval = static_cast<int>(r.number("sort_interval", 25.0, 1, 1e6));
-    s.skin = r.number("skin", 0.1, 0, 1);
+    s.sortInterval = static_cast<int>(r.number("sort_interval", 100.0, 1, 1e6));
+    s.skin = r.number("skin", 0.05, 0, 1);
     r.rejectUnknown();
     // The particles sit on one lattice, walls included: each side must hold whole cells.
     for (const auto& [name, length] : {std::pair<const char*, double>{"width", s.width()}, {"height", s.height()}})

@@ -110,11 +110,11 @@ struct Scene {
   double dx = 0.025;
   KernelType kernel = KernelType::QuinticSpline;
   double hOverDx = 1.0;
-  int sortInterval = 25;  // steps between cell re-sorts of the particles
+  int sortInterval = 100;  // steps between cell re-sorts of the particles
   // Neighbour-list skin as a fraction of the kernel support: the list (radius support + skin)
   // is rebuilt when a particle has moved half the skin since the last build, or after a
   // re-sort. 0: rebuilt every step. Results are the same to the bit for any skin.
-  double skin = 0.1;
+  double skin = 0.05;
 
   std::array<BoundaryType, 4> boundary{BoundaryType::NoSlip, BoundaryType::NoSlip,
                                        BoundaryType::NoSlip, BoundaryType::NoSlip};
