@@ -103,6 +103,7 @@ void Recorder::writeRow(const Diagnostics& d) {
                          {"max_density_dev", d.maxDensityDev},
                          {"max_speed", d.maxSpeed},
                          {"wall_penetrations", double(d.wallPenetrations)},
+                         {"wall_penetration_depth", d.wallPenetrationDepth},
                          {"detached_liquid", double(d.detachedLiquid)}};
   if (hasDrop_) {
     row.insert(row.end(), {{"liquid_com_x", d.liquidCentreOfMass.x()},

@@ -326,14 +326,25 @@ void Solver::checkState() const {
 }
 
 size_t Solver::wallPenetrations() const {
-  const Scene& s = scene_;
   size_t n = 0;
-  for (size_t i = 0; i < ps_.nFluid; ++i) {
-    const Vec2& r = ps_.r[i];
-    n += (s.isWall(kLeft) && r.x() < s.xmin) || (s.isWall(kRight) && r.x() > s.xmax) ||
-         (s.isWall(kBottom) && r.y() < s.ymin) || (s.isWall(kTop) && r.y() > s.ymax);
-  }
+  for (size_t i = 0; i < ps_.nFluid; ++i) n += wallDepth(ps_.r[i]) > 0.0;
   return n;
+}
+
+double Solver::maxWallPenetrationDepth() const {
+  double worst = 0.0;
+  for (size_t i = 0; i < ps_.nFluid; ++i) worst = std::max(worst, wallDepth(ps_.r[i]));
+  return worst / scene_.dx;
+}
+
+double Solver::wallDepth(const Vec2& r) const {
+  const Scene& s = scene_;
+  double d = 0.0;
+  if (s.isWall(kLeft)) d = std::max(d, s.xmin - r.x());
+  if (s.isWall(kRight)) d = std::max(d, r.x() - s.xmax);
+  if (s.isWall(kBottom)) d = std::max(d, s.ymin - r.y());
+  if (s.isWall(kTop)) d = std::max(d, r.y() - s.ymax);
+  return d;
 }
 
 // ------------------------------------------------------------------ neighbours

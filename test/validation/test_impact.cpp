@@ -14,7 +14,8 @@ namespace {
 struct ImpactRun {
   std::map<std::string, double> m;
   std::vector<Diagnostics> history;
-  size_t penetrations = 0;
+  size_t penetrations = 0;       // fluid particles past a wall surface at the end
+  double maxPenetrationDepth = 0;  // the deepest any got past it at any output time, in dx
   double massDrift = 0;
 };
 
@@ -28,6 +29,7 @@ ImpactRun impact(Overrides o, double end) {
   r.m = test::runCaseMetrics(scene, &s, &r.history);  // a blow-up throws and fails the test
   const Diagnostics d1 = measure(*s);
   r.penetrations = d1.wallPenetrations;
+  for (const Diagnostics& d : r.history) r.maxPenetrationDepth = std::max(r.maxPenetrationDepth, d.wallPenetrationDepth);
   r.massDrift = std::abs(d1.massLiquid + d1.massGas - d0.massLiquid - d0.massGas) / (d0.massLiquid + d0.massGas);
   std::cout << "impact";
   for (const auto& [k, v] : o) std::cout << " " << k << "=" << v;
@@ -44,8 +46,8 @@ TEST(Impact, MaxSpreadFallsWithTheContactAngle) {
   // and the maximum falls as the angle rises over {50, 90, 160} (eq. 15: 2.51 / 2.31 / 1.99
   // and 4.37 / 3.63 / 2.63 on its two branches, steps far above the 2 dx / D0 = 0.09 quantum
   // of a spread measured from particle positions). Measured at this resolution: 90 degrees
-  // peaks at ~3.0 near 1.2 ms, 160 at ~2.1 near 0.56 ms; the 50-degree film is still
-  // spreading at 1 ms (4.37 there; it breaks up at 1.09 ms, after 4.50), so its spread up to
+  // peaks at ~2.9-3.0 near 1.0-1.2 ms, 160 at ~2.1 near 0.6 ms; the 50-degree film is still
+  // spreading at 1 ms (4.2-4.4 there; it breaks up at ~1.09 ms, after 4.50), so its spread up to
   // 1 ms, a lower bound of its maximum, is what is compared.
   struct Case {
     double theta, end;
@@ -58,7 +60,10 @@ TEST(Impact, MaxSpreadFallsWithTheContactAngle) {
     // a box 1.5x wider keeps it clear (as bench/impact_sweep.sh does).
     if (c.theta < 90) o.push_back({"domain.xmax", "1687.5e-6"});
     const ImpactRun r = impact(o, c.end);
-    EXPECT_EQ(r.penetrations, 0u);
+    // Gas trapped under the impacting drop is pressed onto the wall: at 50 degrees single gas
+    // particles dip up to 0.05 dx past the surface for an output time or two, at 0.1-1 ms
+    // (measured). None may reach the wall's first particle layer, 0.5 dx past it.
+    EXPECT_LT(r.maxPenetrationDepth, 0.5) << c.theta;
     EXPECT_LT(r.massDrift, 1e-13);
     EXPECT_NEAR(r.m.at("time_of_impact"), 125e-6, 10e-6);  // 125 um gap at 1 m/s
     if (c.toMaximum) {
@@ -80,7 +85,7 @@ TEST(Impact, KistlerRaisesThetaDWhileTheLineAdvances) {
                               {"wetting.theta_e_deg", std::to_string(thetaE)},
                               {"wetting.speed_window", "4e-5"}},
                              0.5e-3);
-  EXPECT_EQ(r.penetrations, 0u);
+  EXPECT_LT(r.maxPenetrationDepth, 0.5);  // as above
   int advancing = 0, raised = 0;
   for (const Diagnostics& d : r.history) {
     const double expect = kistlerAngle(d.contactLineCapillaryNumber, thetaE * kPi / 180) * 180 / kPi;

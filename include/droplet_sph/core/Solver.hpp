@@ -78,6 +78,9 @@ public:
   double latticeNumberDensity() const { return sigma0_; }
   // Fluid particles that lie beyond a wall surface (should stay 0).
   size_t wallPenetrations() const;
+  // How far the deepest of them is past the surface, in dx (0 if none). The wall's first
+  // particle layer sits 0.5 dx past it.
+  double maxWallPenetrationDepth() const;
   const StepTimings& timings() const { return timings_; }
   // Pair-list (and ghost-set) builds so far; the steps in between only refresh the list.
   long pairListBuilds() const { return pairListBuilds_; }
@@ -107,6 +110,7 @@ private:
   void applyDomainMaps();      // periodic wrap, reflection at symmetry planes
   void checkState() const;     // NaN / Inf / outside the domain -> BlowUpError
   void sortFluidByCell();      // periodic re-sort for memory locality
+  double wallDepth(const Vec2& r) const;  // distance past the nearest wall surface (0: inside)
   bool movedPastSkin() const;  // some fluid particle moved half the skin since the last build
   void selectGhosts();         // which fluid particles have mirror / periodic images
   void updateGhosts();         // the images' positions, velocities, masses, phases
