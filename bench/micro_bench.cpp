@@ -109,8 +109,39 @@ void BM_Step(benchmark::State& state) {
       benchmark::Counter(double(s.particles().nFluid) * steps, benchmark::Counter::kIsRate);
 }
 
+// "Model only what a scene needs" (issue 7, item 3): a step of relax60 at 0.5/65 with parts
+// of the model switched off, from the same start. Arg 0: what is on.
+//   0 corrected wetting + surface tension + gas (relax60 as shipped)
+//   1 three_phase wetting instead
+//   2 surface tension without wetting (a drop on a neutral wall)
+//   3 no surface tension (two phases, walls)
+//   4 no surface tension, gravity on
+//   5 liquid only: no gas phase, no surface tension (free-surface drop)
+void BM_StepModel(benchmark::State& state) {
+  omp_set_num_threads(2);
+  const int variant = static_cast<int>(state.range(0));
+  std::string yaml = kRelax60;
+  Overrides o;
+  if (variant == 1) o = {{"wetting.model", "three_phase"}, {"wetting.alpha_sl", "0.5"}, {"wetting.alpha_sg", "1"}};
+  if (variant == 2) o = {{"wetting", "~"}};
+  if (variant >= 3) o = {{"wetting", "~"}, {"surface_tension", "~"}};
+  if (variant == 4) o.push_back({"gravity", "[0, -1]"});
+  if (variant == 5) {
+    o.push_back({"fill", "none"});
+    o.push_back({"phases.gas", "~"});
+  }
+  Solver s(loadSceneText(yaml, o));
+  for (int i = 0; i < 100; ++i) s.step();
+  for (auto _ : state) s.step();
+  state.counters["fluid_particles"] = double(s.particles().nFluid);
+  state.counters["pairs"] = double(s.pairs().pairs());
+  state.counters["particle_steps_per_s"] =
+      benchmark::Counter(double(s.particles().nFluid) * state.iterations(), benchmark::Counter::kIsRate);
+}
+
 }  // namespace
 
+BENCHMARK(BM_StepModel)->DenseRange(0, 5)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_CellGrid)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_PairListBuild)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_PairListRefresh)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond)->UseRealTime();
