@@ -14,26 +14,12 @@ using namespace droplet_sph;
 
 namespace {
 
-const char* kRelax60 = R"(
-name: relax60
-domain: {xmin: 0, xmax: 0.5, ymin: 0, ymax: 0.5}
-resolution: {dx: 0.5/65, kernel: quintic, h_over_dx: 1.0}
-boundaries: {left: symmetry, right: free_slip, bottom: no_slip, top: free_slip}
-phases:
-  liquid: {rho0: 1, mu: 0.15, gamma: 7, c0: 20, background: 100}
-  gas:    {rho0: 1, mu: 0.15, gamma: 1.4, c0: 20, background: 100}
-fill: gas
-bodies: [{shape: circle, phase: liquid, center: [0, 0], radius: 0.25}]
-surface_tension: {alpha: 1}
-wetting: {model: corrected, theta_deg: 60}
-time: {dt: 7e-5, end: 4.4}
-)";
 
 // One solver, stepped past the initial lattice, shared by the benchmarks.
 Solver& reference() {
   static std::unique_ptr<Solver> s;
   if (!s) {
-    s = std::make_unique<Solver>(loadSceneText(kRelax60));
+    s = std::make_unique<Solver>(loadSceneFile(DROPLET_SPH_SOURCE_DIR "/config/scenes/relax60.yaml"));
     for (int i = 0; i < 200; ++i) s->step();
   }
   return *s;
@@ -120,7 +106,6 @@ void BM_Step(benchmark::State& state) {
 void BM_StepModel(benchmark::State& state) {
   omp_set_num_threads(2);
   const int variant = static_cast<int>(state.range(0));
-  std::string yaml = kRelax60;
   Overrides o;
   if (variant == 1) o = {{"wetting.model", "three_phase"}, {"wetting.alpha_sl", "0.5"}, {"wetting.alpha_sg", "1"}};
   if (variant == 2) o = {{"wetting", "~"}};
@@ -130,7 +115,7 @@ void BM_StepModel(benchmark::State& state) {
     o.push_back({"fill", "none"});
     o.push_back({"phases.gas", "~"});
   }
-  Solver s(loadSceneText(yaml, o));
+  Solver s(loadSceneFile(DROPLET_SPH_SOURCE_DIR "/config/scenes/relax60.yaml", o));
   for (int i = 0; i < 100; ++i) s.step();
   for (auto _ : state) s.step();
   state.counters["fluid_particles"] = double(s.particles().nFluid);

@@ -13,6 +13,21 @@ using namespace droplet_sph;
 
 namespace {
 
+// Symmetry on the left, periodic top/bottom, a no-slip wall on the right; a drop flying
+// through all of them, re-sorted every 7 steps.
+const char* kFlyingDrop = R"(
+name: neighbours
+domain: {xmin: 0, xmax: 0.5, ymin: 0, ymax: 0.5}
+resolution: {dx: 0.5/25, kernel: wendland_c2, h_over_dx: 1.3, sort_interval: 7}
+boundaries: {left: symmetry, right: no_slip, bottom: periodic, top: periodic}
+phases:
+  liquid: {rho0: 1, mu: 0.01, c0: 10}
+  gas: {rho0: 0.5, mu: 0.01, c0: 10}
+fill: gas
+bodies: [{shape: circle, phase: liquid, center: [0.1, 0.25], radius: 0.12, velocity: [0.5, 0.8]}]
+time: {dt: adaptive, end: 1}
+)";
+
 bool inSupport(const PairList& pl, const std::vector<Vec2>& r, size_t i, size_t k) {
   return (r[i] - r[pl.j[k]]).squaredNorm() < pl.support2;
 }
@@ -85,18 +100,7 @@ TEST(CellList, SkinPairsAreAscendingAndWeighNothing) {
 TEST(CellList, SolverPairsEqualBruteForceWithWallsAndGhosts) {
   // Symmetry on the left, periodic top/bottom, a no-slip wall on the right; a drop that
   // has moved for a while so the lattice is disordered and particles were re-sorted.
-  const std::string yaml = R"(
-name: neighbours
-domain: {xmin: 0, xmax: 0.5, ymin: 0, ymax: 0.5}
-resolution: {dx: 0.5/25, kernel: wendland_c2, h_over_dx: 1.3, sort_interval: 7}
-boundaries: {left: symmetry, right: no_slip, bottom: periodic, top: periodic}
-phases:
-  liquid: {rho0: 1, mu: 0.01, c0: 10}
-  gas: {rho0: 0.5, mu: 0.01, c0: 10}
-fill: gas
-bodies: [{shape: circle, phase: liquid, center: [0.1, 0.25], radius: 0.12, velocity: [0.5, 0.8]}]
-time: {dt: adaptive, end: 1}
-)";
+  const std::string yaml = kFlyingDrop;
   Solver s(loadSceneText(yaml));
   test::runTo(s, 0.05);
   const ParticleSet& ps = s.particles();
@@ -119,8 +123,10 @@ time: {dt: adaptive, end: 1}
 namespace {
 
 // Runs `steps` steps at the given skin and returns the final state.
-SolverState runWithSkin(const std::string& yaml, double skin, int steps) {
-  Solver s(loadSceneText(yaml, {{"resolution.skin", std::to_string(skin)}}));
+SolverState runWithSkin(const Scene& base, double skin, int steps) {
+  Scene scene = base;
+  scene.skin = skin;
+  Solver s(scene);
   for (int i = 0; i < steps; ++i) s.step();
   return s.state();
 }
@@ -141,32 +147,8 @@ TEST(CellList, ResultsDoNotDependOnTheSkin) {
   // same bits. Case 1: the corrected wetting model with surface tension, a symmetry plane and
   // walls (relax60 at 0.5/25). Case 2: a drop flying through periodic sides (wraps) past a
   // symmetry plane and a wall, re-sorted every 7 steps.
-  const std::string wetting = R"(
-name: skin_wetting
-domain: {xmin: 0, xmax: 0.5, ymin: 0, ymax: 0.5}
-resolution: {dx: 0.5/25, kernel: quintic, h_over_dx: 1.0}
-boundaries: {left: symmetry, right: free_slip, bottom: no_slip, top: free_slip}
-phases:
-  liquid: {rho0: 1, mu: 0.15, gamma: 7, c0: 20, background: 100}
-  gas:    {rho0: 1, mu: 0.15, gamma: 1.4, c0: 20, background: 100}
-fill: gas
-bodies: [{shape: circle, phase: liquid, center: [0, 0], radius: 0.25}]
-surface_tension: {alpha: 1}
-wetting: {model: corrected, theta_deg: 60}
-time: {dt: 7e-5, end: 1}
-)";
-  const std::string flying = R"(
-name: skin_periodic
-domain: {xmin: 0, xmax: 0.5, ymin: 0, ymax: 0.5}
-resolution: {dx: 0.5/25, kernel: wendland_c2, h_over_dx: 1.3, sort_interval: 7}
-boundaries: {left: symmetry, right: no_slip, bottom: periodic, top: periodic}
-phases:
-  liquid: {rho0: 1, mu: 0.01, c0: 10}
-  gas: {rho0: 0.5, mu: 0.01, c0: 10}
-fill: gas
-bodies: [{shape: circle, phase: liquid, center: [0.1, 0.25], radius: 0.12, velocity: [0.5, 0.8]}]
-time: {dt: adaptive, end: 1}
-)";
+  const Scene wetting = loadSceneFile(test::sourcePath("config/scenes/relax60.yaml"), {{"resolution.dx", "0.5/25"}});
+  const Scene flying = loadSceneText(kFlyingDrop);
   expectBitIdentical(runWithSkin(wetting, 0.0, 400), runWithSkin(wetting, 0.3, 400));
   expectBitIdentical(runWithSkin(flying, 0.0, 300), runWithSkin(flying, 0.3, 300));
 }
