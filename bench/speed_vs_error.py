@@ -29,12 +29,20 @@ CASES = [
 
 
 def error(case, s):
+    """(error, note); error None when the run does not measure the case."""
     if case == "rod":
-        return abs(s["period"] / s["period_exact"] - 1), ""
+        # At 7.5 particles per radius the interface's own oscillation is not found (semi-axis
+        # period 0); the centre-of-mass signal then gives a meaningless "period".
+        if not s["period_semi_axis"] > 0:
+            return None, "interface oscillation not resolved (semi-axis period not found)"
+        return abs(s["period"] / s["period_exact"] - 1), "period %.4f (viscous theory %.4f)" % (
+            s["period"], s["period_viscous_theory"])
     if case == "laplace":
-        return abs(s["pressure_jump"] / s["pressure_jump_exact"] - 1), ""
+        return abs(s["pressure_jump"] / s["pressure_jump_exact"] - 1), "jump %.3f (exact %.3f)" % (
+            s["pressure_jump"], s["pressure_jump_exact"])
     if case.startswith("relax60"):
-        return abs(s["contact_angle_fit_deg"] - 60), "D/D0 %+.1f%%" % (100 * (s["spread_factor"] / s["spread_factor_exact"] - 1))
+        return abs(s["contact_angle_fit_deg"] - 60), "angle %.2f, D/D0 %+.1f%%" % (
+            s["contact_angle_fit_deg"], 100 * (s["spread_factor"] / s["spread_factor_exact"] - 1))
     return abs(s["max_spread_factor"] / s["max_spread_factor_eq15_thick_film"] - 1), "max D/D0 %.3f (eq. 15 %.3f)" % (
         s["max_spread_factor"], s["max_spread_factor_eq15_thick_film"])
 
@@ -50,8 +58,9 @@ for d in sorted(glob.glob(os.path.join(out, "*", "summary.json"))):
         rows.append(dict(case=case, kernel=kernel, n=n, status=s["status"], particles=s["particles"]))
         continue
     e, extra = error(case, s)
-    rows.append(dict(case=case, kernel=kernel, n=n, status="finished", particles=s["particles"], steps=s["steps"],
-                     wall_s=s["wall_time_s"], pss=s["particle_steps_per_s"], error=e, extra=extra))
+    rows.append(dict(case=case, kernel=kernel, n=n, status="finished" if e is not None else "unresolved",
+                     particles=s["particles"], steps=s["steps"], wall_s=s["wall_time_s"],
+                     pss=s["particle_steps_per_s"], error=e if e is not None else "", extra=extra))
 
 order = {c: i for i, (c, _) in enumerate(CASES)}
 rows.sort(key=lambda r: (order.get(r["case"], 99), r["kernel"], r["n"]))
@@ -66,7 +75,9 @@ print("| case | kernel | N | fluid particles | steps | wall s | particle-steps/s
 print("|---|---|---|---|---|---|---|---|---|")
 for r in rows:
     if r["status"] != "finished":
-        print("| %s | %s | %d | %d | | | | %s | |" % (r["case"], r["kernel"], r["n"], r["particles"], r["status"]))
+        print("| %s | %s | %d | %d | %s | %s | %s | %s | %s |" % (
+            r["case"], r["kernel"], r["n"], r["particles"], r.get("steps", ""), "%.1f" % r["wall_s"] if "wall_s" in r else "",
+            "%.2e" % r["pss"] if "pss" in r else "", r["status"], r.get("extra", "")))
         continue
     print("| %s | %s | %d | %d | %d | %.1f | %.2e | %.3g | %s |" % (r["case"], r["kernel"], r["n"], r["particles"],
                                                                 r["steps"], r["wall_s"], r["pss"], r["error"], r["extra"]))

@@ -118,7 +118,7 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"frames flag not boolean", {{"output.frames", "maybe"}}, nullptr, {"output.frames", "true or false"}},
         Bad{"not a number", {{"phases.liquid.mu", "nan"}}, nullptr, {"phases.liquid.mu", "nan", "allowed range"}},
         Bad{"newline inside a value", {{"resolution.kernel", "\"cu\\nbic\""}}, nullptr, {"resolution.kernel", "'cu\\nbic'"}},
-        Bad{"too many particles", {{"resolution.dx", "0.5/50000"}}, nullptr, {"resolution.dx", "2.5e+09 particles", "2e+07"}}),
+        Bad{"too many particles", {{"resolution.dx", "0.5/50000"}}, nullptr, {"resolution.dx", "2.5e+09 particles", "1.5e+07"}}),
     [](const ::testing::TestParamInfo<Bad>& info) {
       std::string name = info.param.what;
       for (char& c : name)

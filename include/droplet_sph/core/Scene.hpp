@@ -98,9 +98,10 @@ struct VelocityField {
 };
 
 // The most particles (fluid lattice sites, walls not counted) a scene may ask for: a guard
-// against a mistyped dx running the machine out of memory (24 GiB holds about 4e7 at the
-// measured bytes per particle, bench/RESULTS.md), not a limit of the method.
-constexpr double kMaxLatticeSites = 2e7;
+// against a mistyped dx running the machine out of memory (measured 1,411 bytes per particle
+// with surface tension, bench/memory_1m.sh: 1.5e7 need ~20 GiB of these machines' 24), not a
+// limit of the method.
+constexpr double kMaxLatticeSites = 1.5e7;
 
 struct Scene {
   std::string name;
