@@ -2,6 +2,7 @@
 // W(r) and dW/dr(r) (called F in the Hu-Adams notation, F <= 0).
 #pragma once
 #include <algorithm>
+#include <cmath>
 #include <string>
 
 namespace droplet_sph {
@@ -11,10 +12,13 @@ enum class KernelType { QuinticSpline, WendlandC2, WendlandC4 };
 // The kernel shapes in q = r / h before normalisation: w(q) and dw/dq together, zero at and
 // beyond the support, without branches (the pair list evaluates them for every pair).
 namespace shape {
+// max(x, 0), exactly, without a branch: (x + |x|) / 2. std::max and x > 0 ? x : 0 both
+// became a compare and a branch, mispredicted in a disordered particle state.
+inline double positive(double x) { return 0.5 * (x + std::fabs(x)); }
 // Morris 1997 quintic spline, support 3h.
 struct Quintic {
   void operator()(double q, double& w, double& dw) const {
-    const double a = std::max(3.0 - q, 0.0), b = std::max(2.0 - q, 0.0), c = std::max(1.0 - q, 0.0);
+    const double a = positive(3.0 - q), b = positive(2.0 - q), c = positive(1.0 - q);
     const double a4 = a * a * a * a, b4 = b * b * b * b, c4 = c * c * c * c;
     w = a4 * a - 6.0 * (b4 * b) + 15.0 * (c4 * c);
     dw = -5.0 * a4 + 30.0 * b4 - 75.0 * c4;
@@ -23,7 +27,7 @@ struct Quintic {
 // Wendland C2 in 2D, support 2h.
 struct WendlandC2 {
   void operator()(double q, double& w, double& dw) const {
-    const double a = std::max(1.0 - 0.5 * q, 0.0), a3 = a * a * a;
+    const double a = positive(1.0 - 0.5 * q), a3 = a * a * a;
     w = a3 * a * (2.0 * q + 1.0);
     dw = -5.0 * q * a3;
   }
@@ -31,7 +35,7 @@ struct WendlandC2 {
 // Wendland C4 in 2D, support 2h.
 struct WendlandC4 {
   void operator()(double q, double& w, double& dw) const {
-    const double a = std::max(1.0 - 0.5 * q, 0.0), a5 = a * a * a * a * a;
+    const double a = positive(1.0 - 0.5 * q), a5 = a * a * a * a * a;
     w = a5 * a * (35.0 / 12.0 * q * q + 3.0 * q + 1.0);
     dw = -(7.0 / 3.0) * q * (5.0 * q + 2.0) * a5;
   }
