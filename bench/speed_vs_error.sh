@@ -9,7 +9,7 @@
 #   impact90   water impact at 90 degrees (impact_water.yaml), 35, 50, 70 across: max D/D0 vs
 #              eq. 15 (the h* > delta branch: in 2D h* > delta, method.md 5)
 # One thread per run, JOBS runs at a time (default 2, the cores here: every run then has one
-# core and shares the memory bus with one other, the same for all). About 25 minutes on 2 cores.
+# core and shares the memory bus with one other, the same for all). About 12 minutes on 2 cores.
 # Writes bench/speed_vs_error.csv and bench/speed_vs_error.png, prints the table for
 # bench/RESULTS.md.
 #   bash bench/speed_vs_error.sh [JOBS]
