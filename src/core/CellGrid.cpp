@@ -4,11 +4,15 @@
 
 namespace droplet_sph {
 
-void CellGrid::build(const std::vector<Vec2>& r, const Vec2& lo, const Vec2& hi, double cellSize) {
+void CellGrid::setBox(const Vec2& lo, const Vec2& hi, double cellSize) {
   lo_ = lo;
   inv_ = 1.0 / cellSize;
   nx_ = std::max(1, static_cast<int>(std::ceil((hi.x() - lo.x()) * inv_)));
   ny_ = std::max(1, static_cast<int>(std::ceil((hi.y() - lo.y()) * inv_)));
+}
+
+void CellGrid::build(const std::vector<Vec2>& r, const Vec2& lo, const Vec2& hi, double cellSize) {
+  setBox(lo, hi, cellSize);
   const size_t nCells = static_cast<size_t>(nx_) * ny_;
   start_.assign(nCells + 1, 0);
   cellOfParticle_.resize(r.size());

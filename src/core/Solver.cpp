@@ -48,6 +48,7 @@ Solver::Solver(const Scene& scene)
   const double margin = (wallLayers_ + 1) * scene_.dx + kernel_.support();
   gridLo_ = Vec2(scene_.xmin - margin, scene_.ymin - margin);
   gridHi_ = Vec2(scene_.xmax + margin, scene_.ymax + margin);
+  sortCells_.setBox(gridLo_, gridHi_, kernel_.support());
   // Number density of a full lattice: what every particle has at rest, walls included.
   sigma0_ = 0.0;
   for (int k = -wallLayers_ - 1; k <= wallLayers_ + 1; ++k)
@@ -351,15 +352,8 @@ double Solver::wallDepth(const Vec2& r) const {
 
 void Solver::sortFluidByCell() {
   const size_t n = ps_.nFluid;
-  // Cells of the kernel support (not the search grid's, which grows with the skin), so that
-  // the order, and with it every sum, is the same for any skin.
-  const double inv = 1.0 / kernel_.support();
-  const int nx = static_cast<int>(std::ceil((gridHi_.x() - gridLo_.x()) * inv));
-  auto cell = [&](const Vec2& p) {
-    return static_cast<int>((p.y() - gridLo_.y()) * inv) * nx + static_cast<int>((p.x() - gridLo_.x()) * inv);
-  };
   std::vector<std::pair<int, uint32_t>> key(n);
-  for (size_t i = 0; i < n; ++i) key[i] = {cell(ps_.r[i]), static_cast<uint32_t>(i)};
+  for (size_t i = 0; i < n; ++i) key[i] = {sortCells_.cellOf(ps_.r[i]), static_cast<uint32_t>(i)};
   std::stable_sort(key.begin(), key.end(),
                    [](const auto& a, const auto& b) { return a.first < b.first; });
   auto permute = [&](auto& field) {

@@ -12,6 +12,8 @@ namespace droplet_sph {
 class CellGrid {
 public:
   void build(const std::vector<Vec2>& r, const Vec2& lo, const Vec2& hi, double cellSize);
+  // Only the geometry (for cellOf), no particles binned.
+  void setBox(const Vec2& lo, const Vec2& hi, double cellSize);
 
   int nx() const { return nx_; }
   int ny() const { return ny_; }
@@ -44,9 +46,9 @@ private:
 // stays valid while no particle has moved more than half the skin; refresh() recomputes
 // the kernel of every pair from the current positions: W(r_ij) and F/r = (dW/dr)/r_ij, both
 // exactly 0 beyond the support (r_i - r_j the passes take from the positions themselves:
-// cheaper than storing it). Such a pair adds exactly nothing to
-// any sum, and the rows' order does not depend on when the list was built: a run gives the
-// same bits whether it rebuilds every step or only when the skin is used up.
+// cheaper than storing it). Such a pair adds exactly nothing to any sum, and the rows' order
+// does not depend on when the list was built: a run gives the same bits whether it rebuilds
+// every step or only when the skin is used up.
 struct PairList {
   std::vector<uint32_t> start;  // [nRows + 1]
   std::vector<int32_t> j;

@@ -1,7 +1,6 @@
 // Smoothing kernels, normalised in 2D: integral of W over the plane is 1.
 // W(r) and dW/dr(r) (called F in the Hu-Adams notation, F <= 0).
 #pragma once
-#include <algorithm>
 #include <cmath>
 #include <string>
 

@@ -129,6 +129,9 @@ private:
   Kernel kernel_;
   ParticleSet ps_;
   CellGrid grid_;
+  // The re-sort's cells: the kernel support (not the search grid's, which grows with the
+  // skin), so that the order, and with it every sum, is the same for any skin.
+  CellGrid sortCells_;
   PairListBuilder pairBuilder_;
   PairList pairs_;
   double skin_ = 0.0;                // absolute, scene.skin x the kernel support
