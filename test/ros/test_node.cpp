@@ -48,11 +48,30 @@ bool waitFor(Pred pred, double seconds) {
   return pred();
 }
 
+// A one-off service call (a new connection, as `rosservice call` makes it) that reached the
+// node and got its answer. roscpp's one-off calls fail in transport now and then: call()
+// returns false although the server answered (ros_comm issue #1976; 22 in 15,000 calls on
+// this 2-core VM with the solver running, none in 15,000 over a persistent connection). Such
+// a failure is retried, at most twice, and counted; a node that stops answering still fails.
+// `step` is not retried: a lost answer may hide an applied request, and its test counts steps.
+int transportRetries = 0;
+
+template <class Srv>
+bool call(const std::string& name, Srv& srv, int tries = 3) {
+  for (int attempt = 0; attempt < tries; ++attempt) {
+    if (ros::service::call(name, srv)) return true;
+    ++transportRetries;
+    std::cout << "transport failure calling " << name << " (try " << attempt + 1 << ")\n";
+    ros::WallDuration(0.05).sleep();
+  }
+  return false;
+}
+
 bool control(const std::string& cmd, uint32_t steps = 0, std::string* msg = nullptr) {
   Control srv;
   srv.request.command = cmd;
   srv.request.steps = steps;
-  EXPECT_TRUE(ros::service::call("/droplet_sph/control", srv)) << cmd;
+  EXPECT_TRUE(call("/droplet_sph/control", srv, cmd == "step" ? 1 : 3)) << cmd;
   if (msg) *msg = srv.response.message;
   return srv.response.success;
 }
@@ -62,7 +81,7 @@ bool setAngle(double theta, const std::string& mode = "static", double thetaE = 
   srv.request.theta_deg = theta;
   srv.request.mode = mode;
   srv.request.theta_e_deg = thetaE;
-  EXPECT_TRUE(ros::service::call("/droplet_sph/set_contact_angle", srv));
+  EXPECT_TRUE(call("/droplet_sph/set_contact_angle", srv));
   return srv.response.success;
 }
 
@@ -157,13 +176,39 @@ TEST(Node, BadRequestsAreRefusedAndTheNodeKeepsRunning) {
   EXPECT_EQ(get(&Latest::status).last_error, "");
 }
 
+// The way a client calls at a high rate: one persistent connection (no master look-up and no
+// new TCP connection per call). A dropped connection is re-opened and the request retried.
 TEST(Node, FiveHundredRapidCallsLeaveItResponsive) {
+  ros::NodeHandle nh;
+  ros::ServiceClient client;
+  int ok = 0, reconnects = 0;
   const ros::WallTime t0 = ros::WallTime::now();
-  int ok = 0;
-  for (int i = 0; i < 500; ++i) ok += setAngle(i % 2 ? 60.0 : 70.0);
+  for (int i = 0; i < 500; ++i) {
+    SetContactAngle srv;
+    srv.request.theta_deg = i % 2 ? 60.0 : 70.0;
+    bool answered = false;
+    for (int attempt = 0; attempt < 3 && !answered; ++attempt) {
+      if (!client.isValid()) {
+        if (attempt > 0 || i > 0) ++reconnects;
+        client = nh.serviceClient<SetContactAngle>("/droplet_sph/set_contact_angle", true);
+      }
+      answered = client.call(srv);
+    }
+    ok += answered && srv.response.success;
+  }
   const double perCall = (ros::WallTime::now() - t0).toSec() / 500;
-  std::cout << "service round trip " << 1e3 * perCall << " ms\n";
-  EXPECT_EQ(ok, 500);
+  std::cout << "service round trip " << 1e3 * perCall << " ms, reconnects " << reconnects << "\n";
+  EXPECT_EQ(ok, 500);  // every request reached the node and was accepted
+  // A persistent connection that the node drops under load is a defect of ours.
+  EXPECT_EQ(reconnects, 0);
+  // And 100 one-off calls, a new connection each (as `rosservice call` makes them). Measured
+  // here: 22 transport failures in 15,000 such calls (all answered on the retry), so more
+  // than 3 retries in 100 calls (expected 0.15) would point at the node, not at roscpp.
+  const int retriesBefore = transportRetries;
+  int oneOff = 0;
+  for (int i = 0; i < 100; ++i) oneOff += setAngle(i % 2 ? 60.0 : 70.0);
+  EXPECT_EQ(oneOff, 100);
+  EXPECT_LE(transportRetries - retriesBefore, 3);
   const int n = get(&Latest::statusCount);
   EXPECT_TRUE(waitFor([&] { return get(&Latest::statusCount) > n + 3; }, 5.0));
 }
