@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# The range of contact angles the corrected model reaches (issue 8's extreme-angle misses):
+# the relax60 half drop (R = 0.25, symmetry at x = 0, no-slip wall, mu 0.15) switched to
+# theta_D = 15 ... 175 degrees, one run per angle at DX (default 0.5/30). Angles below 60 use
+# the wide domain of config/scenes/hard/theta15.yaml (1.0 x 0.4, t = 8), the others that of
+# theta175.yaml (0.5 x 0.5, t = 4.4). One thread per run, JOBS runs at a time: about 3 minutes
+# on 2 cores at 0.5/30 (about 25 at 0.5/45). Then bench/angle_range.py prints the table for
+# bench/RESULTS.md: the circle-fit angle and D/D0 (means over the last 20%) against the exact
+# cap, and the wall-parallel force per unit length that angle balances (alpha cos theta).
+#   bash bench/angle_range.sh [JOBS] [DX]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+JOBS=${1:-$(nproc)}
+DX=${2:-0.5/30}
+ANGLES=(15 30 45 60 90 120 135 150 165 175)
+[[ -x build/devel/lib/droplet_sph/droplet_sph_run ]] || bash scripts/build.sh
+OUT=bench/out/angle_range/${DX//\//_}
+mkdir -p "$OUT/bin"
+# A private copy of the binaries, so that rebuilding build/ during the runs changes nothing.
+cp build/devel/lib/droplet_sph/droplet_sph_run build/devel/lib/libdroplet_sph_core.so "$OUT/bin/"
+run_angle() {
+  local theta=$1 scene=config/scenes/hard/theta175.yaml
+  (( theta < 60 )) && scene=config/scenes/hard/theta15.yaml
+  LD_LIBRARY_PATH=$OUT/bin "$OUT/bin/droplet_sph_run" "$scene" --out "$OUT/theta$theta" --threads 1 \
+    --set resolution.dx="$DX" --set wetting.theta_deg="$theta" > "$OUT/theta$theta.log" 2>&1 \
+    || echo "theta $theta: exit $? (see $OUT/theta$theta.log)"
+}
+export -f run_angle; export OUT DX
+printf '%s\n' "${ANGLES[@]}" | xargs -P "$JOBS" -I{} bash -c 'run_angle {}'
+/usr/bin/python3 bench/angle_range.py "$OUT" "${ANGLES[@]}"
