@@ -17,6 +17,7 @@
 #include "droplet_sph/core/Recorder.hpp"
 #include "droplet_sph/core/Scene.hpp"
 #include "droplet_sph/core/Solver.hpp"
+#include "droplet_sph/core/Wetting.hpp"
 
 using namespace droplet_sph;
 
@@ -179,6 +180,8 @@ int main(int argc, char** argv) {
   std::cerr << "droplet_sph_run: scene '" << scene.name << "': " << ps.nFluid << " fluid + " << ps.nWall
             << " wall particles, kernel " << kernelTypeName(scene.kernel) << " h/dx " << scene.hOverDx
             << ", " << omp_get_max_threads() << " threads\n";
+  const std::string angleNote = angleRangeNote(scene.wetting);
+  if (!angleNote.empty()) std::cerr << "note: " << angleNote << "\n";
 
   Progress progress(scene.endTime);
   DtLimit lastLimit = solver->dtLimit();

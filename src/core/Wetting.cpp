@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include "droplet_sph/core/SurfaceTension.hpp"
 
@@ -125,6 +126,20 @@ bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
     i = j;
   }
   return best > 0.0;
+}
+
+std::string angleRangeNote(const WettingProps& w) {
+  if (w.model != WettingProps::Model::Corrected) return "";
+  const bool kistler = w.law == WettingProps::AngleLaw::Kistler;
+  const double theta = kistler ? w.thetaEDeg : w.thetaDeg;
+  if (theta >= kReachedThetaMinDeg && theta <= kReachedThetaMaxDeg) return "";
+  char buf[320];
+  std::snprintf(buf, sizeof buf,
+                "%s = %g degrees is outside [%g, %g], the range the corrected model reaches within 3 "
+                "degrees; expect the drop to stall near %s (bench/RESULTS.md, contact-angle range)",
+                kistler ? "theta_e" : "theta_D", theta, kReachedThetaMinDeg, kReachedThetaMaxDeg,
+                theta < kReachedThetaMinDeg ? "40-45 degrees" : "120-135 degrees");
+  return buf;
 }
 
 Wetting::Wetting(const Scene& scene)

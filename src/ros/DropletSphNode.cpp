@@ -1,6 +1,7 @@
 #include "droplet_sph/ros/DropletSphNode.hpp"
 
 #include "droplet_sph/core/Checkpoint.hpp"
+#include "droplet_sph/core/Wetting.hpp"
 
 #include <chrono>
 #include <cmath>
@@ -76,6 +77,8 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   ROS_INFO("droplet_sph_node: scene '%s', %zu fluid + %zu wall particles, publishing at %.1f Hz in frame '%s'",
            scene_.name.c_str(), solver_->particles().nFluid, solver_->particles().nWall, publishRate_,
            frameId_.c_str());
+  const std::string note = angleRangeNote(scene_.wetting);
+  if (!note.empty()) ROS_WARN("droplet_sph_node: %s", note.c_str());
 }
 
 DropletSphNode::~DropletSphNode() {
@@ -289,6 +292,11 @@ bool DropletSphNode::onSetContactAngle(SetContactAngle::Request& req, SetContact
     res.message = dynamic ? "theta_D by Kistler's law around theta_e = " + std::to_string(req.theta_e_deg) +
                                 " degrees from the next step"
                           : "theta_D = " + std::to_string(req.theta_deg) + " degrees from the next step";
+    WettingProps asked = scene.wetting;
+    asked.law = dynamic ? WettingProps::AngleLaw::Kistler : WettingProps::AngleLaw::Static;
+    (dynamic ? asked.thetaEDeg : asked.thetaDeg) = dynamic ? req.theta_e_deg : req.theta_deg;
+    const std::string note = angleRangeNote(asked);
+    if (!note.empty()) res.message += "; note: " + note;
   }
   return true;
 }
@@ -342,6 +350,8 @@ bool DropletSphNode::onLoadScene(LoadScene::Request& req, LoadScene::Response& r
     Solver probe(*scene);  // a scene that cannot even start is refused here
     std::lock_guard<std::mutex> lock(mutex_);
     res.message = "loaded scene '" + scene->name + "' (" + std::to_string(probe.particles().nFluid) + " fluid particles)";
+    const std::string note = angleRangeNote(scene->wetting);
+    if (!note.empty()) res.message += "; note: " + note;
     pendingScene_ = std::move(scene);
     res.success = true;
   } catch (const std::exception& e) {

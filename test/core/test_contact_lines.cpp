@@ -63,3 +63,27 @@ TEST(ContactLines, FragmentsDoNotCountAndAFullDropHasTwoLines) {
   // No line on that wall: no base.
   EXPECT_FALSE(baseExtent(s, walls, b, {}, lo, hi));
 }
+
+// The note on angles outside the measured range (bench/angle_range.sh): its edges are
+// inclusive, it names the value, and it is silent for the other models and inside the range.
+TEST(ContactLines, AngleRangeNoteOnlyOutsideTheReachedRange) {
+  WettingProps w;
+  w.model = WettingProps::Model::Corrected;
+  for (double theta : {kReachedThetaMinDeg, 60.0, 90.0, 120.0, kReachedThetaMaxDeg}) {
+    w.thetaDeg = theta;
+    EXPECT_EQ(angleRangeNote(w), "") << theta;
+  }
+  w.thetaDeg = 15.0;
+  const std::string low = angleRangeNote(w);
+  EXPECT_NE(low.find("theta_D = 15 degrees is outside [45, 135]"), std::string::npos) << low;
+  EXPECT_NE(low.find("40-45"), std::string::npos) << low;
+  w.thetaDeg = 175.0;
+  EXPECT_NE(angleRangeNote(w).find("120-135"), std::string::npos);
+  w.law = WettingProps::AngleLaw::Kistler;  // the law's theta_e counts, not the start value
+  w.thetaEDeg = 95.0;
+  EXPECT_EQ(angleRangeNote(w), "");
+  w.thetaEDeg = 160.0;
+  EXPECT_NE(angleRangeNote(w).find("theta_e = 160"), std::string::npos);
+  w.model = WettingProps::Model::ThreePhase;
+  EXPECT_EQ(angleRangeNote(w), "");
+}

@@ -76,12 +76,13 @@ bool control(const std::string& cmd, uint32_t steps = 0, std::string* msg = null
   return srv.response.success;
 }
 
-bool setAngle(double theta, const std::string& mode = "static", double thetaE = 0.0) {
+bool setAngle(double theta, const std::string& mode = "static", double thetaE = 0.0, std::string* msg = nullptr) {
   SetContactAngle srv;
   srv.request.theta_deg = theta;
   srv.request.mode = mode;
   srv.request.theta_e_deg = thetaE;
   EXPECT_TRUE(call("/droplet_sph/set_contact_angle", srv));
+  if (msg) *msg = srv.response.message;
   return srv.response.success;
 }
 
@@ -174,6 +175,11 @@ TEST(Node, BadRequestsAreRefusedAndTheNodeKeepsRunning) {
   const uint64_t before = get(&Latest::status).step;
   EXPECT_TRUE(waitFor([&] { return get(&Latest::status).step > before; }, 10.0));
   EXPECT_EQ(get(&Latest::status).last_error, "");
+  // Accepted, with a note: 20 degrees is outside the range the model reaches.
+  EXPECT_TRUE(setAngle(20.0, "static", 0.0, &msg));
+  EXPECT_NE(msg.find("note: theta_D = 20 degrees is outside"), std::string::npos) << msg;
+  EXPECT_TRUE(setAngle(90.0, "static", 0.0, &msg));
+  EXPECT_EQ(msg.find("note"), std::string::npos) << msg;
 }
 
 // The way a client calls at a high rate: one persistent connection (no master look-up and no

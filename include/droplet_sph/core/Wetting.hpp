@@ -5,6 +5,7 @@
 //  - eq. 12: contact-line particles get the normal n = n_wall cos(theta_D) + t_wall sin(theta_D);
 //  - theta_D fixed, or Kistler's law (eq. 16) from the contact-line speed every step.
 #pragma once
+#include <string>
 #include <vector>
 
 #include "droplet_sph/core/DynamicAngle.hpp"
@@ -61,6 +62,16 @@ int wettedWall(const std::vector<FirstLayer>& layers);
 // image (a half drop); open toward a wall, it reaches that wall. False without lines.
 bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
                 const std::vector<ContactLine>& lines, double& sMin, double& sMax);
+
+// The theta_D the corrected model reaches within 3 degrees (bench/angle_range.sh at 0.5/30
+// and 0.5/45, bench/RESULTS.md "Contact-angle range"). Outside it the wall-parallel force
+// the eq. 12 correction applies saturates near 0.75 alpha (alpha cos theta_D is due), so the
+// drop stalls near the range's ends (15 degrees reaches ~41, 175 ~122).
+constexpr double kReachedThetaMinDeg = 45.0, kReachedThetaMaxDeg = 135.0;
+
+// "" unless the corrected model is asked for a theta_D (static) or theta_e (Kistler) outside
+// that range; then a one-line note naming the value, the range and what to expect.
+std::string angleRangeNote(const WettingProps& w);
 
 // What a restart needs of the wetting state (the rest is rebuilt every step).
 struct WettingState {
