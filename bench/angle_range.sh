@@ -7,14 +7,16 @@
 # on 2 cores at 0.5/30 (about 8 at 0.5/45). Then bench/angle_range.py prints the table for
 # bench/RESULTS.md: the circle-fit angle and D/D0 (means over the last 20%) against the exact
 # cap, and the wall-parallel force per unit length that angle balances (alpha cos theta).
-#   bash bench/angle_range.sh [JOBS] [DX]
+# A third argument is one more scene override, e.g. wetting.band_scaling=true (its own folder).
+#   bash bench/angle_range.sh [JOBS] [DX] [KEY=VALUE]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=${1:-$(nproc)}
 DX=${2:-0.5/30}
+EXTRA=${3:-}
 ANGLES=(15 30 45 60 90 120 135 150 165 175)
 [[ -x build/devel/lib/droplet_sph/droplet_sph_run ]] || bash scripts/build.sh
-OUT=bench/out/angle_range/${DX//\//_}
+OUT=bench/out/angle_range/${DX//\//_}${EXTRA:+_${EXTRA//[^A-Za-z0-9]/_}}
 mkdir -p "$OUT/bin"
 # A private copy of the binaries, so that rebuilding build/ during the runs changes nothing.
 cp build/devel/lib/droplet_sph/droplet_sph_run build/devel/lib/libdroplet_sph_core.so "$OUT/bin/"
@@ -22,9 +24,9 @@ run_angle() {
   local theta=$1 scene=config/scenes/hard/theta175.yaml
   (( theta < 60 )) && scene=config/scenes/hard/theta15.yaml
   LD_LIBRARY_PATH=$OUT/bin "$OUT/bin/droplet_sph_run" "$scene" --out "$OUT/theta$theta" --threads 1 \
-    --set resolution.dx="$DX" --set wetting.theta_deg="$theta" > "$OUT/theta$theta.log" 2>&1 \
+    --set resolution.dx="$DX" --set wetting.theta_deg="$theta" ${EXTRA:+--set "$EXTRA"} > "$OUT/theta$theta.log" 2>&1 \
     || echo "theta $theta: exit $? (see $OUT/theta$theta.log)"
 }
-export -f run_angle; export OUT DX
+export -f run_angle; export OUT DX EXTRA
 printf '%s\n' "${ANGLES[@]}" | xargs -P "$JOBS" -I{} bash -c 'run_angle {}'
 /usr/bin/python3 bench/angle_range.py "$OUT" "${ANGLES[@]}"

@@ -396,6 +396,7 @@ Scene buildScene(const YAML::Node& root) {
     wp.wallStress = ws == "zero" ? WettingProps::WallStress::Zero
                     : ws == "colour" ? WettingProps::WallStress::Colour
                                      : WettingProps::WallStress::Mirror;
+    wp.bandScaling = w.flag("band_scaling", false);
     w.rejectUnknown();
   }
   if (top.has("velocity_field")) {

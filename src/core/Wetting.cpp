@@ -132,13 +132,19 @@ std::string angleRangeNote(const WettingProps& w) {
   if (w.model != WettingProps::Model::Corrected) return "";
   const bool kistler = w.law == WettingProps::AngleLaw::Kistler;
   const double theta = kistler ? w.thetaEDeg : w.thetaDeg;
-  if (theta >= kReachedThetaMinDeg && theta <= kReachedThetaMaxDeg) return "";
-  char buf[320];
+  const double lo = w.bandScaling ? kReachedThetaMinBandScaledDeg : kReachedThetaMinDeg;
+  if (theta >= lo && theta <= kReachedThetaMaxDeg) return "";
+  const char* expect = theta > kReachedThetaMaxDeg
+                           ? (w.bandScaling ? "expect the drop to overshoot it (150 reaches ~157) or to leave the wall (165 and more)"
+                                            : "expect the drop to stall near 120-135 degrees")
+                           : (w.bandScaling ? "expect the drop to stop short of it (15 reaches ~24)"
+                                            : "expect the drop to stall near 40-45 degrees (wetting.band_scaling reaches 30)");
+  char buf[400];
   std::snprintf(buf, sizeof buf,
-                "%s = %g degrees is outside [%g, %g], the range the corrected model reaches within 3 "
-                "degrees; expect the drop to stall near %s (bench/RESULTS.md, contact-angle range)",
-                kistler ? "theta_e" : "theta_D", theta, kReachedThetaMinDeg, kReachedThetaMaxDeg,
-                theta < kReachedThetaMinDeg ? "40-45 degrees" : "120-135 degrees");
+                "%s = %g degrees is outside [%g, %g], the range the corrected model%s reaches within 3 "
+                "degrees; %s (bench/RESULTS.md, contact-angle range)",
+                kistler ? "theta_e" : "theta_D", theta, lo, kReachedThetaMaxDeg,
+                w.bandScaling ? " with band scaling" : "", expect);
   return buf;
 }
 
@@ -203,25 +209,48 @@ void Wetting::update(ParticleSet& ps, double time) {
   }
 }
 
-void Wetting::correctNormals(ParticleSet& ps) const {
+void Wetting::correctNormals(ParticleSet& ps) {
   const WettingProps& wp = scene_.wetting;
   if (wp.model != WettingProps::Model::Corrected || !wp.normalCorrection || lines_.empty()) return;
   const double dx = scene_.dx, alpha = scene_.surfaceTension.alpha;
   const double tiny = 1e-6 / (scene_.hOverDx * dx);
+  // The zone of eq. 12: fluid particles with a normal, in the first contact_layers above a
+  // wall and within contact_width of that wall's nearest contact line.
+  zoneLine_.assign(ps.nFluid, -1);
+  zoneWall_.resize(ps.nFluid);
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < ps.nFluid; ++i) {
+    if (ps.gradC[i].norm() < tiny) continue;
     for (size_t k = 0; k < walls_.size(); ++k) {
-      const double h = walls_[k].height(ps.r[i]);
-      if (h >= wp.contactLayers * dx) continue;
+      if (walls_[k].height(ps.r[i]) >= wp.contactLayers * dx) continue;
       const ContactLine* cl = nearestLine(lines_, static_cast<int>(k), walls_[k].s(ps.r[i]));
       if (!cl || std::abs(walls_[k].s(ps.r[i]) - cl->s) > wp.contactWidth * dx) continue;
-      const double g = ps.gradC[i].norm();
-      if (g < tiny) continue;
-      const Vec2 n = cl->normal(walls_[k], theta_);
-      ps.Pi[i] = surfaceStress(alpha, g, ps.phase[i] == kLiquid ? n : Vec2(-n));
-      ps.hasPi[i] = 1;
+      zoneLine_[i] = static_cast<int32_t>(cl - lines_.data());
+      zoneWall_[i] = k;
       break;
     }
+  }
+  // Band scaling: per line, sin(theta_act) from its liquid particles' own normals.
+  std::vector<double> scale(lines_.size(), 1.0);
+  if (wp.bandScaling) {
+    std::vector<double> sumSin(lines_.size(), 0.0), sumG(lines_.size(), 0.0);
+    for (size_t i = 0; i < ps.nFluid; ++i) {
+      if (zoneLine_[i] < 0 || ps.phase[i] != kLiquid) continue;
+      sumSin[zoneLine_[i]] += std::abs(ps.gradC[i].dot(walls_[zoneWall_[i]].tangent));
+      sumG[zoneLine_[i]] += ps.gradC[i].norm();
+    }
+    // Clamped: a line of one or two particles can give any value for a step.
+    const double sinD = std::max(std::sin(theta_), 1e-3);
+    for (size_t l = 0; l < lines_.size(); ++l)
+      if (sumG[l] > 0.0) scale[l] = std::clamp(sumSin[l] / sumG[l] / sinD, 0.2, 5.0);
+  }
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < ps.nFluid; ++i) {
+    const int32_t l = zoneLine_[i];
+    if (l < 0) continue;
+    const Vec2 n = lines_[l].normal(walls_[zoneWall_[i]], theta_);
+    ps.Pi[i] = surfaceStress(alpha * scale[l], ps.gradC[i].norm(), ps.phase[i] == kLiquid ? n : Vec2(-n));
+    ps.hasPi[i] = 1;
   }
 }
 

@@ -84,6 +84,15 @@ TEST(ContactLines, AngleRangeNoteOnlyOutsideTheReachedRange) {
   EXPECT_EQ(angleRangeNote(w), "");
   w.thetaEDeg = 160.0;
   EXPECT_NE(angleRangeNote(w).find("theta_e = 160"), std::string::npos);
+  w.law = WettingProps::AngleLaw::Static;  // band scaling moves the low end to 30
+  w.bandScaling = true;
+  w.thetaDeg = 30.0;
+  EXPECT_EQ(angleRangeNote(w), "");
+  w.thetaDeg = 20.0;
+  EXPECT_NE(angleRangeNote(w).find("outside [30, 135], the range the corrected model with band scaling"),
+            std::string::npos) << angleRangeNote(w);
+  w.thetaDeg = 150.0;
+  EXPECT_NE(angleRangeNote(w).find("overshoot"), std::string::npos);
   w.model = WettingProps::Model::ThreePhase;
   EXPECT_EQ(angleRangeNote(w), "");
 }

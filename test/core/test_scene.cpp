@@ -116,6 +116,7 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"not YAML", {}, "domain: [unclosed", {"not valid YAML"}},
         Bad{"non-numeric fraction", {{"resolution.dx", "0.5/x"}}, nullptr, {"resolution.dx", "0.5/x"}},
         Bad{"frames flag not boolean", {{"output.frames", "maybe"}}, nullptr, {"output.frames", "true or false"}},
+        Bad{"band scaling not boolean", {{"surface_tension.alpha", "1"}, {"wetting.model", "corrected"}, {"wetting.theta_deg", "60"}, {"wetting.band_scaling", "maybe"}}, nullptr, {"wetting.band_scaling", "true or false"}},
         Bad{"not a number", {{"phases.liquid.mu", "nan"}}, nullptr, {"phases.liquid.mu", "nan", "allowed range"}},
         Bad{"newline inside a value", {{"resolution.kernel", "\"cu\\nbic\""}}, nullptr, {"resolution.kernel", "'cu\\nbic'"}},
         Bad{"too many particles", {{"resolution.dx", "0.5/50000"}}, nullptr, {"resolution.dx", "2.5e+09 particles", "1.5e+07"}}),

@@ -83,6 +83,12 @@ struct WettingProps {
   //          cos(theta) = cos(theta_D)/2.
   //  Colour: walls carry Pi from their temporary colour (their traction goes into the wall).
   enum class WallStress { Mirror, Zero, Colour } wallStress = WallStress::Mirror;
+  // Band scaling (ours, not the paper's; bench/RESULTS.md "Contact-angle range"): the
+  // corrected particles' stress is scaled by sin(theta_act) / sin(theta_D), with sin(theta_act)
+  // the |gradC|-weighted mean of |n_raw . t_wall| over the line's liquid particles. The wall
+  // then pushes with about alpha cos(theta_D) whatever angle the drop makes, which is what
+  // keeps theta_D a stable rest outside 45-135 degrees. Off: eq. 12 as written.
+  bool bandScaling = false;
   // Young's angle of the three-phase coefficients, radians (NaN outside [-1, 1]).
   double youngAngle(double alphaLG) const { return std::acos((alphaSG - alphaSL) / alphaLG); }
 };

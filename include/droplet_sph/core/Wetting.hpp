@@ -64,10 +64,10 @@ bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
                 const std::vector<ContactLine>& lines, double& sMin, double& sMax);
 
 // The theta_D the corrected model reaches within 3 degrees (bench/angle_range.sh at 0.5/30
-// and 0.5/45, bench/RESULTS.md "Contact-angle range"). Outside it the wall-parallel force
-// the eq. 12 correction applies saturates near 0.75 alpha (alpha cos theta_D is due), so the
-// drop stalls near the range's ends (15 degrees reaches ~41, 175 ~122).
-constexpr double kReachedThetaMinDeg = 45.0, kReachedThetaMaxDeg = 135.0;
+// and 0.5/45, bench/RESULTS.md "Contact-angle range"). With eq. 12 as written the rest at
+// theta_D is unstable outside 45-135 degrees and the drop stalls near the ends of that range
+// (15 degrees reaches ~41, 175 ~122); wetting.band_scaling extends the low end to 30.
+constexpr double kReachedThetaMinDeg = 45.0, kReachedThetaMinBandScaledDeg = 30.0, kReachedThetaMaxDeg = 135.0;
 
 // "" unless the corrected model is asked for a theta_D (static) or theta_e (Kistler) outside
 // that range; then a one-line note naming the value, the range and what to expect.
@@ -89,9 +89,9 @@ public:
   // its temporary colour (ps.colour). Call after the positions (and ghosts) are final for
   // the step at `time`.
   void update(ParticleSet& ps, double time);
-  // Eq. 12 at the contact-line particles (liquid n, gas -n), keeping |gradC|; call after
-  // the surface stress is computed.
-  void correctNormals(ParticleSet& ps) const;
+  // Eq. 12 at the contact-line particles (liquid n, gas -n), keeping |gradC| (scaled per
+  // line with wetting.band_scaling); call after the surface stress is computed.
+  void correctNormals(ParticleSet& ps);
 
   const std::vector<WallSide>& walls() const { return walls_; }
   const std::vector<ContactLine>& contactLines() const { return lines_; }
@@ -119,6 +119,9 @@ private:
   std::vector<WallSide> walls_;
   std::vector<ContactLine> lines_;
   std::vector<FirstLayer> layers_;
+  // Per fluid particle: the index of the contact line whose eq. 12 zone holds it, or -1.
+  std::vector<int32_t> zoneLine_;
+  std::vector<size_t> zoneWall_;
   WettingProps::AngleLaw law_;
   double theta_, thetaE_;
   SlopeFilter speed_;
