@@ -217,7 +217,6 @@ void Wetting::correctNormals(ParticleSet& ps) {
   // The zone of eq. 12: fluid particles with a normal, in the first contact_layers above a
   // wall and within contact_width of that wall's nearest contact line.
   zoneLine_.assign(ps.nFluid, -1);
-  zoneWall_.resize(ps.nFluid);
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < ps.nFluid; ++i) {
     if (ps.gradC[i].norm() < tiny) continue;
@@ -225,8 +224,7 @@ void Wetting::correctNormals(ParticleSet& ps) {
       if (walls_[k].height(ps.r[i]) >= wp.contactLayers * dx) continue;
       const ContactLine* cl = nearestLine(lines_, static_cast<int>(k), walls_[k].s(ps.r[i]));
       if (!cl || std::abs(walls_[k].s(ps.r[i]) - cl->s) > wp.contactWidth * dx) continue;
-      zoneLine_[i] = static_cast<int32_t>(cl - lines_.data());
-      zoneWall_[i] = k;
+      zoneLine_[i] = static_cast<int32_t>(cl - lines_.data());  // its wall: lines_[..].wall
       break;
     }
   }
@@ -236,7 +234,8 @@ void Wetting::correctNormals(ParticleSet& ps) {
     std::vector<double> sumSin(lines_.size(), 0.0), sumG(lines_.size(), 0.0);
     for (size_t i = 0; i < ps.nFluid; ++i) {
       if (zoneLine_[i] < 0 || ps.phase[i] != kLiquid) continue;
-      sumSin[zoneLine_[i]] += std::abs(ps.gradC[i].dot(walls_[zoneWall_[i]].tangent));
+      const ContactLine& cl = lines_[zoneLine_[i]];
+      sumSin[zoneLine_[i]] += std::abs(ps.gradC[i].dot(walls_[cl.wall].tangent));
       sumG[zoneLine_[i]] += ps.gradC[i].norm();
     }
     // Clamped: a line of one or two particles can give any value for a step.
@@ -248,7 +247,7 @@ void Wetting::correctNormals(ParticleSet& ps) {
   for (size_t i = 0; i < ps.nFluid; ++i) {
     const int32_t l = zoneLine_[i];
     if (l < 0) continue;
-    const Vec2 n = lines_[l].normal(walls_[zoneWall_[i]], theta_);
+    const Vec2 n = lines_[l].normal(walls_[lines_[l].wall], theta_);
     ps.Pi[i] = surfaceStress(alpha * scale[l], ps.gradC[i].norm(), ps.phase[i] == kLiquid ? n : Vec2(-n));
     ps.hasPi[i] = 1;
   }

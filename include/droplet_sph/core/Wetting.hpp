@@ -121,7 +121,6 @@ private:
   std::vector<FirstLayer> layers_;
   // Per fluid particle: the index of the contact line whose eq. 12 zone holds it, or -1.
   std::vector<int32_t> zoneLine_;
-  std::vector<size_t> zoneWall_;
   WettingProps::AngleLaw law_;
   double theta_, thetaE_;
   SlopeFilter speed_;
