@@ -87,7 +87,8 @@ struct WettingProps {
   // corrected particles' stress is scaled by sin(theta_act) / sin(theta_D), with sin(theta_act)
   // the |gradC|-weighted mean of |n_raw . t_wall| over the line's liquid particles. The wall
   // then pushes with about alpha cos(theta_D) whatever angle the drop makes, which is what
-  // keeps theta_D a stable rest outside 45-135 degrees. Off: eq. 12 as written.
+  // keeps theta_D a stable rest outside 45-135 degrees. For drops near rest: on a fast line
+  // (impacts) it brakes too hard. Off: eq. 12 as written.
   bool bandScaling = false;
   // Young's angle of the three-phase coefficients, radians (NaN outside [-1, 1]).
   double youngAngle(double alphaLG) const { return std::acos((alphaSG - alphaSL) / alphaLG); }
