@@ -88,10 +88,8 @@ if(DROPLET_SPH_BUILD_TESTS)
             --out ${CMAKE_CURRENT_BINARY_DIR}/cli_test_bad --set resolution.dx=-1)
   set_tests_properties(unit.cli_rejects_bad_key PROPERTIES WILL_FAIL TRUE)
   add_test(NAME unit.cli_notes_an_angle_outside_the_reached_range
-    COMMAND droplet_sph_run ${CMAKE_CURRENT_SOURCE_DIR}/config/scenes/default.yaml
-            --out ${CMAKE_CURRENT_BINARY_DIR}/cli_test_note --end-time 0.001 --set wetting.theta_deg=15)
-  set_tests_properties(unit.cli_notes_an_angle_outside_the_reached_range PROPERTIES
-    PASS_REGULAR_EXPRESSION "note: theta_D = 15 degrees is outside \\[45, 135\\]")
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/check_angle_note.sh $<TARGET_FILE:droplet_sph_run>
+            ${CMAKE_CURRENT_SOURCE_DIR}/config/scenes/default.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_test_note)
   if(DROPLET_SPH_WITH_ROS)
     # The real node under a real master (rostest starts its own on a free port).
     add_rostest_gtest(ros_node_test test/ros/node.test test/ros/test_node.cpp test/ros/test_conversions.cpp)

@@ -3,7 +3,7 @@
 # the relax60 half drop (R = 0.25, symmetry at x = 0, no-slip wall, mu 0.15) switched to
 # theta_D = 15 ... 175 degrees, one run per angle at DX (default 0.5/30). Angles below 60 use
 # the wide domain of config/scenes/hard/theta15.yaml (1.0 x 0.4, t = 8), the others that of
-# theta175.yaml (0.5 x 0.5, t = 4.4). One thread per run, JOBS runs at a time: about 3 minutes
+# theta175.yaml (0.5 x 0.5, t = 4.4). One thread per run, JOBS runs at a time: about 2 minutes
 # on 2 cores at 0.5/30 (about 8 at 0.5/45). Then bench/angle_range.py prints the table for
 # bench/RESULTS.md: the circle-fit angle and D/D0 (means over the last 20%) against the exact
 # cap, and the wall-parallel force per unit length that angle balances (alpha cos theta).

@@ -138,13 +138,17 @@ std::string angleRangeNote(const WettingProps& w) {
                            ? (w.bandScaling ? "expect the drop to overshoot it (150 reaches ~157) or to leave the wall (165 and more)"
                                             : "expect the drop to stall near 120-135 degrees")
                            : (w.bandScaling ? "expect the drop to stop short of it (15 reaches ~24)"
-                                            : "expect the drop to stall near 40-45 degrees (wetting.band_scaling reaches 30)");
-  char buf[400];
+                                            : "expect the drop to stall near 40-45 degrees; wetting.band_scaling reaches 30");
+  // The range was measured with these settings at their defaults.
+  const bool measured = w.normalCorrection && w.gradCCorrection && w.wallStress == WettingProps::WallStress::Mirror &&
+                        w.contactLayers == 2 && w.contactWidth == 1.0;
+  char buf[480];
   std::snprintf(buf, sizeof buf,
                 "%s = %g degrees is outside [%g, %g], the range the corrected model%s reaches within 3 "
-                "degrees; %s (bench/RESULTS.md, contact-angle range)",
+                "degrees%s; %s; see bench/RESULTS.md, contact-angle range",
                 kistler ? "theta_e" : "theta_D", theta, lo, kReachedThetaMaxDeg,
-                w.bandScaling ? " with band scaling" : "", expect);
+                w.bandScaling ? " with band scaling" : "",
+                measured ? "" : " (measured with the default corrections, wall_stress and contact zone)", expect);
   return buf;
 }
 

@@ -296,7 +296,10 @@ bool DropletSphNode::onSetContactAngle(SetContactAngle::Request& req, SetContact
     asked.law = dynamic ? WettingProps::AngleLaw::Kistler : WettingProps::AngleLaw::Static;
     (dynamic ? asked.thetaEDeg : asked.thetaDeg) = dynamic ? req.theta_e_deg : req.theta_deg;
     const std::string note = angleRangeNote(asked);
-    if (!note.empty()) res.message += "; note: " + note;
+    if (!note.empty()) {
+      res.message += "; note: " + note;
+      ROS_WARN("droplet_sph_node: %s", note.c_str());
+    }
   }
   return true;
 }
@@ -351,7 +354,10 @@ bool DropletSphNode::onLoadScene(LoadScene::Request& req, LoadScene::Response& r
     std::lock_guard<std::mutex> lock(mutex_);
     res.message = "loaded scene '" + scene->name + "' (" + std::to_string(probe.particles().nFluid) + " fluid particles)";
     const std::string note = angleRangeNote(scene->wetting);
-    if (!note.empty()) res.message += "; note: " + note;
+    if (!note.empty()) {
+      res.message += "; note: " + note;
+      ROS_WARN("droplet_sph_node: scene '%s': %s", scene->name.c_str(), note.c_str());
+    }
     pendingScene_ = std::move(scene);
     res.success = true;
   } catch (const std::exception& e) {

@@ -77,6 +77,7 @@ TEST(ContactLines, AngleRangeNoteOnlyOutsideTheReachedRange) {
   const std::string low = angleRangeNote(w);
   EXPECT_NE(low.find("theta_D = 15 degrees is outside [45, 135]"), std::string::npos) << low;
   EXPECT_NE(low.find("40-45"), std::string::npos) << low;
+  EXPECT_EQ(low.find("measured with"), std::string::npos) << low;  // the defaults are the measured set-up
   w.thetaDeg = 175.0;
   EXPECT_NE(angleRangeNote(w).find("120-135"), std::string::npos);
   w.law = WettingProps::AngleLaw::Kistler;  // the law's theta_e counts, not the start value
@@ -93,6 +94,8 @@ TEST(ContactLines, AngleRangeNoteOnlyOutsideTheReachedRange) {
             std::string::npos) << angleRangeNote(w);
   w.thetaDeg = 150.0;
   EXPECT_NE(angleRangeNote(w).find("overshoot"), std::string::npos);
+  w.wallStress = WettingProps::WallStress::Colour;  // not the measured configuration: said so
+  EXPECT_NE(angleRangeNote(w).find("measured with the default"), std::string::npos);
   w.model = WettingProps::Model::ThreePhase;
   EXPECT_EQ(angleRangeNote(w), "");
 }

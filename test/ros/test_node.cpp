@@ -54,15 +54,15 @@ bool waitFor(Pred pred, double seconds) {
 // this 2-core VM with the solver running, none in 15,000 over a persistent connection). Such
 // a failure is retried, at most twice, and counted; a node that stops answering still fails.
 // `step` is not retried: a lost answer may hide an applied request, and its test counts steps.
-int transportRetries = 0;
+int transportFailures = 0;
 
 template <class Srv>
 bool call(const std::string& name, Srv& srv, int tries = 3) {
   for (int attempt = 0; attempt < tries; ++attempt) {
     if (ros::service::call(name, srv)) return true;
-    ++transportRetries;
-    std::cout << "transport failure calling " << name << " (try " << attempt + 1 << ")\n";
-    ros::WallDuration(0.05).sleep();
+    ++transportFailures;
+    std::cout << "transport failure calling " << name << " (try " << attempt + 1 << " of " << tries << ")\n";
+    if (attempt + 1 < tries) ros::WallDuration(0.05).sleep();
   }
   return false;
 }
@@ -187,34 +187,33 @@ TEST(Node, BadRequestsAreRefusedAndTheNodeKeepsRunning) {
 TEST(Node, FiveHundredRapidCallsLeaveItResponsive) {
   ros::NodeHandle nh;
   ros::ServiceClient client;
-  int ok = 0, reconnects = 0;
+  int ok = 0, failedCalls = 0;
   const ros::WallTime t0 = ros::WallTime::now();
   for (int i = 0; i < 500; ++i) {
     SetContactAngle srv;
     srv.request.theta_deg = i % 2 ? 60.0 : 70.0;
     bool answered = false;
     for (int attempt = 0; attempt < 3 && !answered; ++attempt) {
-      if (!client.isValid()) {
-        if (attempt > 0 || i > 0) ++reconnects;
-        client = nh.serviceClient<SetContactAngle>("/droplet_sph/set_contact_angle", true);
-      }
+      if (!client.isValid()) client = nh.serviceClient<SetContactAngle>("/droplet_sph/set_contact_angle", true);
       answered = client.call(srv);
+      failedCalls += !answered;
     }
     ok += answered && srv.response.success;
   }
   const double perCall = (ros::WallTime::now() - t0).toSec() / 500;
-  std::cout << "service round trip " << 1e3 * perCall << " ms, reconnects " << reconnects << "\n";
+  std::cout << "service round trip " << 1e3 * perCall << " ms, failed calls " << failedCalls << "\n";
   EXPECT_EQ(ok, 500);  // every request reached the node and was accepted
-  // A persistent connection that the node drops under load is a defect of ours.
-  EXPECT_EQ(reconnects, 0);
+  // None failed in 15,000 such calls here: one that fails on a persistent connection (a drop,
+  // or a call that returns false on a valid client) is a defect of ours.
+  EXPECT_EQ(failedCalls, 0);
   // And 100 one-off calls, a new connection each (as `rosservice call` makes them). Measured
   // here: 22 transport failures in 15,000 such calls (all answered on the retry), so more
-  // than 3 retries in 100 calls (expected 0.15) would point at the node, not at roscpp.
-  const int retriesBefore = transportRetries;
+  // than 3 transport failures in 100 calls (expected 0.15) would point at the node, not at roscpp.
+  const int failuresBefore = transportFailures;
   int oneOff = 0;
   for (int i = 0; i < 100; ++i) oneOff += setAngle(i % 2 ? 60.0 : 70.0);
   EXPECT_EQ(oneOff, 100);
-  EXPECT_LE(transportRetries - retriesBefore, 3);
+  EXPECT_LE(transportFailures - failuresBefore, 3);
   const int n = get(&Latest::statusCount);
   EXPECT_TRUE(waitFor([&] { return get(&Latest::statusCount) > n + 3; }, 5.0));
 }

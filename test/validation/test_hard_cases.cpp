@@ -60,7 +60,8 @@ TEST(HardCases, BandScalingHolds30DegreesThatEq12AloneCannot) {
   // theta_D = 30 on the wide domain of theta15.yaml at 0.5/30, to t = 8. With eq. 12 as
   // written the rest at theta_D is unstable below 45 degrees (bench/RESULTS.md, contact-angle
   // range) and the drop stalls at 39.7 degrees; with wetting.band_scaling it comes to 27.3
-  // degrees, D/D0 +5.3% (0.5/45: 29.9, +3.5%; the line still creeps ~1% per unit time).
+  // degrees, D/D0 +5.3% (0.5/45: 29.9, +3.5%; the line still creeps: D/D0 2.13 -> 2.19 from
+  // t = 6.4 to 8 there).
   // Tolerances 4.5 degrees and 8%: the measured misses with room, and far from the 10 degrees
   // and -15% that eq. 12 alone gives.
   const HardRun r = run("theta15.yaml", {{"resolution.dx", "0.5/30"}, {"wetting.theta_deg", "30"},

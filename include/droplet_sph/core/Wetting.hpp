@@ -66,7 +66,8 @@ bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
 // The theta_D the corrected model reaches within 3 degrees (bench/angle_range.sh at 0.5/30
 // and 0.5/45, bench/RESULTS.md "Contact-angle range"). With eq. 12 as written the rest at
 // theta_D is unstable outside 45-135 degrees and the drop stalls near the ends of that range
-// (15 degrees reaches ~41, 175 ~122); wetting.band_scaling extends the low end to 30.
+// (15 degrees reaches ~41 at 0.5/30 and ~45 at 0.5/45, 175 ~122); wetting.band_scaling
+// extends the low end to 30.
 constexpr double kReachedThetaMinDeg = 45.0, kReachedThetaMinBandScaledDeg = 30.0, kReachedThetaMaxDeg = 135.0;
 
 // "" unless the corrected model is asked for a theta_D (static) or theta_e (Kistler) outside
