@@ -237,10 +237,10 @@ void Wetting::correctNormals(ParticleSet& ps) {
   if (wp.bandScaling) {
     std::vector<double> sumSin(lines_.size(), 0.0), sumG(lines_.size(), 0.0);
     for (size_t i = 0; i < ps.nFluid; ++i) {
-      if (zoneLine_[i] < 0 || ps.phase[i] != kLiquid) continue;
-      const ContactLine& cl = lines_[zoneLine_[i]];
-      sumSin[zoneLine_[i]] += std::abs(ps.gradC[i].dot(walls_[cl.wall].tangent));
-      sumG[zoneLine_[i]] += ps.gradC[i].norm();
+      const int32_t l = zoneLine_[i];
+      if (l < 0 || ps.phase[i] != kLiquid) continue;
+      sumSin[l] += std::abs(ps.gradC[i].dot(walls_[lines_[l].wall].tangent));
+      sumG[l] += ps.gradC[i].norm();
     }
     // Clamped: a line of one or two particles can give any value for a step.
     const double sinD = std::max(std::sin(theta_), 1e-3);

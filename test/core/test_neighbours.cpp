@@ -98,10 +98,9 @@ TEST(CellList, SkinPairsAreAscendingAndWeighNothing) {
 }
 
 TEST(CellList, SolverPairsEqualBruteForceWithWallsAndGhosts) {
-  // Symmetry on the left, periodic top/bottom, a no-slip wall on the right; a drop that
-  // has moved for a while so the lattice is disordered and particles were re-sorted.
-  const std::string yaml = kFlyingDrop;
-  Solver s(loadSceneText(yaml));
+  // The flying drop after it has moved for a while: the lattice is disordered and the
+  // particles were re-sorted.
+  Solver s(loadSceneText(kFlyingDrop));
   test::runTo(s, 0.05);
   const ParticleSet& ps = s.particles();
   ASSERT_GT(ps.nGhost, 0u);
