@@ -7,14 +7,15 @@
 # on 2 cores at 0.5/30 (about 8 at 0.5/45). Then bench/angle_range.py prints the table for
 # bench/RESULTS.md: the circle-fit angle and D/D0 (means over the last 20%) against the exact
 # cap, and the wall-parallel force per unit length that angle balances (alpha cos theta).
-# A third argument is one more scene override, e.g. wetting.band_scaling=true (its own folder).
+# A third argument is one more scene override, e.g. wetting.closure=line_force (its own folder);
+# ANGLES="15 30" picks the angles (default 10 15 20 30 45 60 90 120 135 150 160 165 170).
 #   bash bench/angle_range.sh [JOBS] [DX] [KEY=VALUE]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=${1:-$(nproc)}
 DX=${2:-0.5/30}
 EXTRA=${3:-}
-ANGLES=(15 30 45 60 90 120 135 150 165 175)
+ANGLES=(${ANGLES:-10 15 20 30 45 60 90 120 135 150 160 165 170})
 [[ -x build/devel/lib/droplet_sph/droplet_sph_run ]] || bash scripts/build.sh
 OUT=bench/out/angle_range/${DX//\//_}${EXTRA:+_${EXTRA//[^A-Za-z0-9]/_}}
 mkdir -p "$OUT/bin"

@@ -115,7 +115,11 @@ double maxSpreadEq15(double We, double Re, double theta, bool thinFilm) {
 
 double targetContactAngle(const Scene& scene) {
   switch (scene.wetting.model) {
-    case WettingProps::Model::Corrected: return scene.wetting.thetaDeg * kPi / 180.0;
+    case WettingProps::Model::Corrected:
+      // Under hysteresis any angle of the window is a rest: no single target.
+      if (scene.wetting.hysteresis()) break;
+      return (scene.wetting.law == WettingProps::AngleLaw::Kistler ? scene.wetting.thetaEDeg : scene.wetting.thetaDeg) *
+             kPi / 180.0;
     case WettingProps::Model::ThreePhase: return scene.wetting.youngAngle(scene.surfaceTension.alpha);
     case WettingProps::Model::None: break;
   }

@@ -6,8 +6,10 @@ namespace droplet_sph {
 namespace {
 
 // Layout: /clock = [time, dt, steps, dt limit, velocity field applied]; /fluid/<field>;
-// /wetting/clock = [law, theta, theta_e, line speed]; /wetting/speed_{t,value}.
-constexpr int kFormat = 1;
+// /wetting/clock = [law, theta, theta_e, line speed, theta_a, theta_r]; /wetting/speed_{t,value};
+// /wetting/anchors = [wall, x, y, toward-gas x, y, u0, force0] per line (hysteresis laws).
+constexpr int kFormat = 2;
+constexpr size_t kAnchorValues = 7;
 
 std::vector<double> component(const std::vector<Vec2>& v, int c) {
   std::vector<double> out(v.size());
@@ -41,7 +43,12 @@ void writeCheckpoint(const Solver& solver, const std::string& path) {
   d.ints.push_back({"/fluid/colour", s.colour});
   d.ints.push_back({"/fluid/id", s.id});
   const WettingState& w = s.wetting;
-  d.doubles.push_back({"/wetting/clock", {double(static_cast<int>(w.law)), w.theta, w.thetaE, w.lineSpeed}});
+  d.doubles.push_back(
+      {"/wetting/clock", {double(static_cast<int>(w.law)), w.theta, w.thetaE, w.lineSpeed, w.thetaA, w.thetaR}});
+  std::vector<double> anchors;
+  for (const LineAnchor& a : w.anchors)
+    anchors.insert(anchors.end(), {double(a.wall), a.point.x(), a.point.y(), a.towardGas.x(), a.towardGas.y(), a.u0, a.force0});
+  d.doubles.push_back({"/wetting/anchors", anchors});
   std::vector<double> st, sv;
   for (const auto& sample : w.speedSamples) st.push_back(sample.t), sv.push_back(sample.value);
   d.doubles.push_back({"/wetting/speed_t", st});
@@ -68,9 +75,15 @@ Checkpoint readCheckpoint(const std::string& path) {
   s.colour = h5ReadInts(path, "/fluid/colour");
   s.id = h5ReadInts(path, "/fluid/id");
   const std::vector<double> w = h5ReadDoubles(path, "/wetting/clock");
-  if (w.size() != 4) throw H5Error("checkpoint " + path + ": /wetting/clock has " + std::to_string(w.size()) + " values, expected 4");
+  if (w.size() != 6) throw H5Error("checkpoint " + path + ": /wetting/clock has " + std::to_string(w.size()) + " values, expected 6");
   s.wetting.law = static_cast<WettingProps::AngleLaw>(static_cast<int>(w[0]));
   s.wetting.theta = w[1], s.wetting.thetaE = w[2], s.wetting.lineSpeed = w[3];
+  s.wetting.thetaA = w[4], s.wetting.thetaR = w[5];
+  const std::vector<double> a = h5ReadDoubles(path, "/wetting/anchors");
+  if (a.size() % kAnchorValues != 0)
+    throw H5Error("checkpoint " + path + ": /wetting/anchors has " + std::to_string(a.size()) + " values, not a multiple of 7");
+  for (size_t k = 0; k < a.size(); k += kAnchorValues)
+    s.wetting.anchors.push_back({static_cast<int>(a[k]), Vec2(a[k + 1], a[k + 2]), Vec2(a[k + 3], a[k + 4]), a[k + 5], a[k + 6]});
   const std::vector<double> st = h5ReadDoubles(path, "/wetting/speed_t"), sv = h5ReadDoubles(path, "/wetting/speed_value");
   if (st.size() != sv.size()) throw H5Error("checkpoint " + path + ": speed filter arrays differ in length");
   for (size_t i = 0; i < st.size(); ++i) s.wetting.speedSamples.push_back({st[i], sv[i]});

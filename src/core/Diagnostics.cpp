@@ -206,8 +206,12 @@ Diagnostics measure(const Solver& solver) {
     d.capillaryNumberLiquid = scene.phases[kLiquid].mu * d.maxSpeedLiquid / scene.surfaceTension.alpha;
   }
 
-  if (scene.wetting.model == WettingProps::Model::Corrected)
+  if (scene.wetting.model == WettingProps::Model::Corrected) {
     d.thetaDDeg = solver.wetting().thetaD() * 180.0 / kPi;
+    d.thetaAdvancingDeg = solver.wetting().thetaAdvancing() * 180.0 / kPi;
+    d.thetaRecedingDeg = solver.wetting().thetaReceding() * 180.0 / kPi;
+    d.lineForceOnWalls = solver.wetting().wallReaction();
+  }
   if (scene.wetting.model != WettingProps::Model::None) {
     d.contactLineSpeed = solver.wetting().lineSpeed();
     d.contactLineCapillaryNumber = solver.wetting().lineCapillaryNumber();

@@ -240,6 +240,34 @@ PhaseProps readPhase(MapReader& r, int phase) {
   return p;
 }
 
+// A cap body (method.md 7): on a wall side, its base centred at `at` along that wall.
+void readCap(const Scene& s, MapReader& r, Body& b) {
+  const std::string wall = r.text("wall", std::string("bottom"), {"left", "right", "bottom", "top"});
+  b.wall = wall == "left" ? kLeft : wall == "right" ? kRight : wall == "bottom" ? kBottom : kTop;
+  if (!s.isWall(b.wall))
+    fail(r.key("wall"), r.child("wall"), "the " + wall + " side is not a wall (no_slip or free_slip) in this scene");
+  b.area = r.number("area", std::nullopt, 0, kInf, true);
+  b.thetaDeg = r.number("theta_deg", std::nullopt, 0, 180, true, true);
+  const bool alongX = b.wall == kBottom || b.wall == kTop;
+  const double lo = alongX ? s.xmin : s.ymin, hi = alongX ? s.xmax : s.ymax;
+  const double at = r.number("at", 0.5 * (lo + hi), lo, hi);
+  const double t = b.thetaDeg * kPi / 180.0;
+  const double R = std::sqrt(b.area / (t - std::sin(t) * std::cos(t)));
+  b.wallNormal = b.wall == kLeft ? Vec2(1, 0) : b.wall == kRight ? Vec2(-1, 0) : b.wall == kBottom ? Vec2(0, 1) : Vec2(0, -1);
+  const double surface = s.sideCoordinate(b.wall);
+  b.center = alongX ? Vec2(at, surface) : Vec2(surface, at);
+  b.capRadius = R;
+  b.capCentre = b.center - R * std::cos(t) * b.wallNormal;
+  b.radius = std::sqrt(2.0 * b.area / kPi);
+  const double height = R * (1 - std::cos(t)), across = alongX ? s.height() : s.width();
+  if (height > across)
+    fail(r.key("area"), r.child("area"),
+         "the cap is " + num(height) + " high at theta_deg = " + num(b.thetaDeg) + ": more than the domain's " + num(across));
+  if (R * std::sin(t) < 2 * s.dx)
+    fail(r.key("area"), r.child("area"),
+         "the cap's base half-width " + num(R * std::sin(t)) + " must be at least 2 dx = " + num(2 * s.dx));
+}
+
 Scene buildScene(const YAML::Node& root) {
   Scene s;
   MapReader top(root, "");
@@ -325,8 +353,8 @@ Scene buildScene(const YAML::Node& root) {
     for (size_t i = 0; i < list.size(); ++i) {
       MapReader r(list[i], "bodies." + std::to_string(i));
       Body b;
-      b.shape = r.text("shape", std::nullopt, {"circle", "box"}) == "circle" ? Body::Shape::Circle
-                                                                             : Body::Shape::Box;
+      const std::string shape = r.text("shape", std::nullopt, {"circle", "box", "cap"});
+      b.shape = shape == "circle" ? Body::Shape::Circle : shape == "cap" ? Body::Shape::Cap : Body::Shape::Box;
       b.phase = definedPhase(r, "phase", std::nullopt, false);
       b.velocity = r.vec2("velocity", Vec2::Zero());
       if (b.shape == Body::Shape::Circle) {
@@ -339,6 +367,8 @@ Scene buildScene(const YAML::Node& root) {
                    num(s.ymin) + ", " + num(s.ymax) + "]");
         if (b.radius < 2 * s.dx)
           fail(r.key("radius"), r.child("radius"), "must be at least 2 dx = " + num(2 * s.dx));
+      } else if (b.shape == Body::Shape::Cap) {
+        readCap(s, r, b);
       } else {
         b.lo = r.vec2("min", std::nullopt);
         b.hi = r.vec2("max", std::nullopt);
@@ -378,14 +408,32 @@ Scene buildScene(const YAML::Node& root) {
     if (three && std::abs(wp.alphaSG - wp.alphaSL) > s.surfaceTension.alpha)
       fail(w.key("alpha_sl"), w.child("alpha_sl"),
            "Young's law needs |alpha_sg - alpha_sl| <= alpha_lg = " + num(s.surfaceTension.alpha));
-    const std::string law = w.text("angle_law", std::string("static"), {"static", "kistler"});
-    wp.law = law == "kistler" ? WettingProps::AngleLaw::Kistler : WettingProps::AngleLaw::Static;
-    if (wp.law == WettingProps::AngleLaw::Kistler && !corrected)
-      fail(w.key("angle_law"), w.child("angle_law"), "the dynamic (kistler) law needs model: corrected");
+    const std::string closure = w.text("closure", std::string("eq12"), {"eq12", "line_force"});
+    wp.closure = closure == "line_force" ? WettingProps::Closure::LineForce : WettingProps::Closure::Eq12;
+    const std::string law =
+        w.text("angle_law", std::string("static"), {"static", "kistler", "hysteresis", "kistler_hysteresis"});
+    wp.law = law == "kistler"               ? WettingProps::AngleLaw::Kistler
+             : law == "hysteresis"         ? WettingProps::AngleLaw::Hysteresis
+             : law == "kistler_hysteresis" ? WettingProps::AngleLaw::KistlerHysteresis
+                                           : WettingProps::AngleLaw::Static;
+    if (wp.law != WettingProps::AngleLaw::Static && !corrected)
+      fail(w.key("angle_law"), w.child("angle_law"), "the " + law + " law needs model: corrected");
+    if (wp.hysteresis() && wp.closure != WettingProps::Closure::LineForce)
+      fail(w.key("angle_law"), w.child("angle_law"),
+           "the " + law + " law needs closure: line_force (eq. 12 cannot hold a line between theta_r and theta_a)");
     const bool kistler = wp.law == WettingProps::AngleLaw::Kistler;
+    const bool hyst = wp.hysteresis();
     wp.thetaEDeg = w.number("theta_e_deg", kistler ? std::nullopt : std::optional<double>(90.0), 0, 180, true, true);
-    // Under the dynamic law theta_D starts at theta_e (the line is at rest).
-    wp.thetaDeg = w.number("theta_deg", corrected && !kistler ? std::nullopt : std::optional<double>(kistler ? wp.thetaEDeg : 90.0),
+    wp.thetaADeg = w.number("theta_a_deg", hyst ? std::nullopt : std::optional<double>(90.0), 0, 180, true, true);
+    wp.thetaRDeg = w.number("theta_r_deg", hyst ? std::nullopt : std::optional<double>(90.0), 0, 180, true, true);
+    wp.pinningStiffness = w.number("pinning_stiffness", 0.25, 0, 10, true);
+    if (hyst && wp.thetaRDeg > wp.thetaADeg)
+      fail(w.key("theta_r_deg"), w.child("theta_r_deg"),
+           "the receding angle must not exceed theta_a_deg = " + num(wp.thetaADeg));
+    // Under the dynamic law theta_D starts at theta_e (the line is at rest); under hysteresis
+    // theta_deg is unused (each line's angle comes from its own measured angle).
+    wp.thetaDeg = w.number("theta_deg", corrected && !kistler && !hyst ? std::nullopt
+                                                                       : std::optional<double>(kistler ? wp.thetaEDeg : 90.0),
                            0, 180, true, true);
     wp.normalCorrection = w.flag("normal_correction", true);
     wp.gradCCorrection = w.flag("gradc_correction", true);

@@ -126,6 +126,14 @@ void Solver::fillLattice() {
     ps_.m[w] = 0.0;          // walls carry no mass: in the number-density form m_j never enters
     ps_.id[w] = static_cast<int32_t>(w);
   }
+  wallTangent_.assign(ps_.nWall, Vec2::Zero());
+  for (size_t k = 0; k < ps_.nWall; ++k) {
+    double depth = 0.0;
+    for (const WallSide& w : wetting_.walls()) {
+      const double d = -w.height(walls[k].r);
+      if (d > depth) depth = d, wallTangent_[k] = w.tangent;
+    }
+  }
 }
 
 namespace {
@@ -147,6 +155,17 @@ void Solver::setContactAngle(double theta) {
 void Solver::setDynamicContactAngle(double thetaE) {
   checkAngleRequest(scene_, "theta_e", thetaE);
   wetting_.setKistler(thetaE);
+}
+
+void Solver::setHysteresis(double thetaR, double thetaA, bool kistler) {
+  checkAngleRequest(scene_, "theta_r", thetaR);
+  checkAngleRequest(scene_, "theta_a", thetaA);
+  if (thetaR > thetaA)
+    throw std::invalid_argument("theta_r = " + std::to_string(thetaR * 180 / kPi) + " degrees: must not exceed theta_a = " +
+                                std::to_string(thetaA * 180 / kPi));
+  if (scene_.wetting.closure != WettingProps::Closure::LineForce)
+    throw std::invalid_argument("hysteresis needs the line_force closure; this scene's is eq12");
+  wetting_.setHysteresis(thetaR, thetaA, kistler);
 }
 
 SolverState Solver::state() const {
@@ -268,6 +287,9 @@ void Solver::evaluateForces() {
   lap(timings_.walls);
   computeAccelerations();
   lap(timings_.forces);
+  if (scene_.surfaceTension.on && scene_.wetting.model == WettingProps::Model::Corrected)
+    wetting_.applyLineForces(ps_, kernel_);
+  lap(timings_.wetting);
 }
 
 void Solver::kick(double halfDt) {
@@ -543,6 +565,12 @@ void Solver::computeAccelerations() {
   // Corrected model: a wall neighbour takes the fluid particle's own tensor (see WettingProps).
   const bool mirrorWall = scene_.wetting.model == WettingProps::Model::Corrected &&
                           scene_.wetting.wallStress == WettingProps::WallStress::Mirror;
+  // The line-force closure: a wall takes only the normal part of a fluid's surface stress;
+  // the wall-parallel force at a contact line is Young's (Wetting::applyLineForces).
+  const bool normalOnly = scene_.wetting.model == WettingProps::Model::Corrected &&
+                          scene_.wetting.closure == WettingProps::Closure::LineForce;
+  const size_t nF = ps_.nFluid;
+  const Vec2* __restrict wallT = wallTangent_.data();
   // Per particle once rather than per pair: 1/sigma^2 and p/sigma^2.
   const size_t n = ps_.size();
   invS2_.resize(n);
@@ -586,7 +614,13 @@ void Solver::computeAccelerations() {
       force -= (pTermI + pTerm[j]) * Fr * dr;
       if (surfaceTension && (piI || hasPi[j])) {
         const Sym2& piJ = mirrorWall && phase[j] == kSolid ? Pi[i] : Pi[j];
-        force += Fr * ((piTermI + piJ * invS2[j]) * dr);
+        const Vec2 st = Fr * ((piTermI + piJ * invS2[j]) * dr);
+        if (normalOnly && phase[j] == kSolid) {
+          const Vec2 t = wallT[j - nF];
+          force += st - st.dot(t) * t;
+        } else {
+          force += st;
+        }
       }
       if (phase[j] == kSolid && !noSlip[j]) continue;  // free-slip wall: no viscous part
       force += etaI[phase[j]] * (invS2i + invS2[j]) * Fr * (vi - v[j]);

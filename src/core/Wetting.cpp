@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <utility>
 
 #include "droplet_sph/core/SurfaceTension.hpp"
 
@@ -130,6 +131,24 @@ bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
 
 std::string angleRangeNote(const WettingProps& w) {
   if (w.model != WettingProps::Model::Corrected) return "";
+  char buf[480];
+  if (w.closure == WettingProps::Closure::LineForce) {
+    const double lo = kReachedLineForceMinDeg, hi = kReachedLineForceMaxDeg;
+    std::vector<std::pair<const char*, double>> asked;
+    if (w.hysteresis()) asked = {{"theta_r", w.thetaRDeg}, {"theta_a", w.thetaADeg}};
+    else asked = {{w.law == WettingProps::AngleLaw::Kistler ? "theta_e" : "theta_D",
+                   w.law == WettingProps::AngleLaw::Kistler ? w.thetaEDeg : w.thetaDeg}};
+    for (const auto& [name, theta] : asked) {
+      if (theta >= lo && theta <= hi) continue;
+      std::snprintf(buf, sizeof buf,
+                    "%s = %g degrees is outside [%g, %g], the range the line-force closure reaches within 3 "
+                    "degrees; %s; see bench/RESULTS.md, contact-angle range",
+                    name, theta, lo, hi,
+                    theta < lo ? "expect the drop to stall near 36-39 degrees" : "expect it to stall near 154-158 degrees");
+      return buf;
+    }
+    return "";
+  }
   const bool kistler = w.law == WettingProps::AngleLaw::Kistler;
   const double theta = kistler ? w.thetaEDeg : w.thetaDeg;
   const double lo = w.bandScaling ? kReachedThetaMinBandScaledDeg : kReachedThetaMinDeg;
@@ -142,7 +161,6 @@ std::string angleRangeNote(const WettingProps& w) {
   // The range was measured with these settings at their defaults.
   const bool measured = w.normalCorrection && w.gradCCorrection && w.wallStress == WettingProps::WallStress::Mirror &&
                         w.contactLayers == 2 && w.contactWidth == 1.0;
-  char buf[480];
   std::snprintf(buf, sizeof buf,
                 "%s = %g degrees is outside [%g, %g], the range the corrected model%s reaches within 3 "
                 "degrees%s; %s; see bench/RESULTS.md, contact-angle range",
@@ -158,8 +176,31 @@ Wetting::Wetting(const Scene& scene)
       law_(scene.wetting.law),
       theta_(scene.wetting.thetaDeg * kPi / 180.0),
       thetaE_(scene.wetting.law == WettingProps::AngleLaw::Kistler ? scene.wetting.thetaEDeg * kPi / 180.0 : NAN),
+      thetaA_(scene.wetting.thetaADeg * kPi / 180.0),
+      thetaR_(scene.wetting.thetaRDeg * kPi / 180.0),
+      thetaAdv_(NAN),
+      thetaRec_(NAN),
       speed_(scene.wetting.speedWindow > 0 ? scene.wetting.speedWindow : 0.02 * scene.endTime),
       lineSpeed_(NAN) {}
+
+void Wetting::setHysteresis(double thetaR, double thetaA, bool kistler) {
+  law_ = kistler ? WettingProps::AngleLaw::KistlerHysteresis : WettingProps::AngleLaw::Hysteresis;
+  thetaR_ = thetaR, thetaA_ = thetaA, thetaE_ = NAN;
+}
+
+void Wetting::updateWindow() {
+  if (law_ == WettingProps::AngleLaw::Hysteresis) {
+    thetaAdv_ = thetaA_, thetaRec_ = thetaR_;
+  } else if (law_ == WettingProps::AngleLaw::KistlerHysteresis) {
+    // Eq. 16 on the advancing end; its mirror on the receding one (the gas advances over
+    // the wall with the supplement angle): theta_rec = pi - f_H(|Ca| + f_H^-1(pi - theta_r)).
+    const double ca = std::isfinite(lineSpeed_) ? lineCapillaryNumber() : 0.0;
+    thetaAdv_ = kistlerAngle(ca, thetaA_);
+    thetaRec_ = kPi - kistlerAngle(-ca, kPi - thetaR_);
+  } else {
+    thetaAdv_ = thetaRec_ = NAN;
+  }
+}
 
 double Wetting::lineCapillaryNumber() const {
   return scene_.phases[kLiquid].mu * lineSpeed_ / scene_.surfaceTension.alpha;
@@ -190,6 +231,35 @@ void Wetting::update(ParticleSet& ps, double time) {
     lineSpeed_ = NAN;
   }
   if (law_ == WettingProps::AngleLaw::Kistler) theta_ = kistlerAngle(lineCapillaryNumber(), thetaE_);
+  updateWindow();
+  // Each line's theta_D: the law's, or under hysteresis the static friction of lineThetas().
+  lineTheta_.assign(lines_.size(), theta_);
+  if (std::isfinite(thetaAdv_)) {
+    const double alpha = scene_.surfaceTension.alpha, k = wp.pinningStiffness * alpha / scene_.dx;
+    const double fAdv = alpha * std::cos(thetaAdv_), fRec = alpha * std::cos(thetaRec_);
+    std::vector<LineAnchor> next;
+    double sum = 0.0;
+    for (size_t l = 0; l < lines_.size(); ++l) {
+      const ContactLine& cl = lines_[l];
+      const double u = cl.point.dot(cl.towardGas);
+      // Its anchor: that of the nearest line of the same wall and orientation within 2 dx last
+      // step, else a new one here at the middle of the window.
+      LineAnchor a{cl.wall, cl.point, cl.towardGas, u, 0.5 * (fAdv + fRec)};
+      double best = 2.0 * scene_.dx;
+      for (const LineAnchor& m : anchors_)
+        if (m.wall == cl.wall && m.towardGas.dot(cl.towardGas) > 0 && (m.point - cl.point).norm() < best)
+          best = (m.point - cl.point).norm(), a.u0 = m.u0, a.force0 = m.force0;
+      a.point = cl.point;
+      const double held = a.force0 - k * (u - a.u0);
+      const double force = std::clamp(held, fAdv, fRec);
+      if (force != held) a.u0 = u, a.force0 = force;  // slipping: the anchor moves with the line
+      lineTheta_[l] = std::acos(std::clamp(force / alpha, -1.0, 1.0));
+      next.push_back(a);
+      sum += lineTheta_[l];
+    }
+    anchors_ = std::move(next);
+    if (!lines_.empty()) theta_ = sum / lines_.size();
+  }
   if (wp.model != WettingProps::Model::Corrected || !wp.gradCCorrection) return;
   // Eq. 13 as a half-plane test: a wall particle is liquid if it lies on the liquid side of
   // the extended profile through the nearest triple point of its wall; with no triple point
@@ -208,14 +278,16 @@ void Wetting::update(ParticleSet& ps, double time) {
       ps.colour[i] = layers_[k].majority();
       continue;
     }
-    const Vec2 n = cl->normal(walls_[k], theta_);
+    const Vec2 n = cl->normal(walls_[k], lineTheta_[cl - lines_.data()]);
     ps.colour[i] = (ps.r[i] - cl->point).dot(n) < 0.0 ? kLiquid : kGas;
   }
 }
 
 void Wetting::correctNormals(ParticleSet& ps) {
   const WettingProps& wp = scene_.wetting;
-  if (wp.model != WettingProps::Model::Corrected || !wp.normalCorrection || lines_.empty()) return;
+  if (wp.model != WettingProps::Model::Corrected || wp.closure != WettingProps::Closure::Eq12 ||
+      !wp.normalCorrection || lines_.empty())
+    return;
   const double dx = scene_.dx, alpha = scene_.surfaceTension.alpha;
   const double tiny = 1e-6 / (scene_.hOverDx * dx);
   // The zone of eq. 12: fluid particles with a normal, in the first contact_layers above a
@@ -255,6 +327,39 @@ void Wetting::correctNormals(ParticleSet& ps) {
     ps.Pi[i] = surfaceStress(alpha * scale[l], ps.gradC[i].norm(), ps.phase[i] == kLiquid ? n : Vec2(-n));
     ps.hasPi[i] = 1;
   }
+}
+
+void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel) {
+  const WettingProps& wp = scene_.wetting;
+  wallReaction_ = Vec2::Zero();
+  if (wp.model != WettingProps::Model::Corrected || wp.closure != WettingProps::Closure::LineForce) return;
+  const size_t nl = lines_.size();
+  const double support2 = kernel.support() * kernel.support(), alpha = scene_.surfaceTension.alpha;
+  // Per line the normalisation sum_j m_j W(|r_j - x_l|), ghosts included.
+  std::vector<double> massW(nl, 0.0);
+  auto visit = [&](size_t i) {
+    for (size_t l = 0; l < nl; ++l) {
+      const double d2 = (ps.r[i] - lines_[l].point).squaredNorm();
+      if (d2 < support2) massW[l] += ps.m[i] * kernel.W(std::sqrt(d2));
+    }
+  };
+  for (size_t i = 0; i < ps.nFluid; ++i) visit(i);
+  for (size_t i = ps.ghostBegin(); i < ps.size(); ++i) visit(i);
+  // The line forces: the same acceleration for every fluid particle within the support of a line.
+  std::vector<Vec2> accel(nl, Vec2::Zero());  // F_l / sum_j m_j W_j
+  for (size_t l = 0; l < nl; ++l)
+    if (massW[l] > 0.0) accel[l] = alpha * std::cos(lineTheta_[l]) / massW[l] * lines_[l].towardGas;
+  Vec2 total = Vec2::Zero();
+  for (size_t i = 0; i < ps.nFluid; ++i) {
+    Vec2 a = Vec2::Zero();
+    for (size_t l = 0; l < nl; ++l) {
+      const double d2 = (ps.r[i] - lines_[l].point).squaredNorm();
+      if (d2 < support2) a += kernel.W(std::sqrt(d2)) * accel[l];
+    }
+    ps.a[i] += a;
+    total += ps.m[i] * a;
+  }
+  wallReaction_ = -total;
 }
 
 }  // namespace droplet_sph

@@ -126,9 +126,16 @@ void DropletSphNode::solverLoop() {
           lastSnap = clock::time_point{};  // publish the reset state at once
         }
         if (pendingAngle_) {
-          if (pendingAngle_->dynamic) solver_->setDynamicContactAngle(pendingAngle_->theta);
-          else solver_->setContactAngle(pendingAngle_->theta);
+          const AngleChange change = *pendingAngle_;
           pendingAngle_.reset();
+          switch (change.law) {
+            case WettingProps::AngleLaw::Static: solver_->setContactAngle(change.theta); break;
+            case WettingProps::AngleLaw::Kistler: solver_->setDynamicContactAngle(change.theta); break;
+            case WettingProps::AngleLaw::Hysteresis:
+            case WettingProps::AngleLaw::KistlerHysteresis:
+              solver_->setHysteresis(change.thetaR, change.thetaA, change.law == WettingProps::AngleLaw::KistlerHysteresis);
+              break;
+          }
         }
       } catch (const std::exception& e) {
         lastError_ = e.what();
@@ -245,6 +252,8 @@ void DropletSphNode::onPublish(const ros::WallTimerEvent&) {
   angle.left_local_deg = s.diag.contactAngleLeftDeg;
   angle.right_local_deg = s.diag.contactAngleRightDeg;
   angle.theta_d_deg = s.diag.thetaDDeg;
+  angle.theta_a_deg = s.diag.thetaAdvancingDeg;
+  angle.theta_r_deg = s.diag.thetaRecedingDeg;
   anglePub_.publish(angle);
   SpreadFactor spread;
   spread.header = header;
@@ -271,13 +280,18 @@ void DropletSphNode::onPublish(const ros::WallTimerEvent&) {
 
 bool DropletSphNode::onSetContactAngle(SetContactAngle::Request& req, SetContactAngle::Response& res) {
   res.success = false;
-  if (!req.mode.empty() && req.mode != "static" && req.mode != "dynamic") {
-    res.message = "mode = '" + req.mode + "': allowed static, dynamic";
-  } else if (req.mode == "dynamic" &&
-             (!std::isfinite(req.theta_e_deg) || req.theta_e_deg <= 0.0 || req.theta_e_deg >= 180.0)) {
+  const bool hysteresis = req.mode == "hysteresis" || req.mode == "dynamic_hysteresis";
+  auto outside = [](double v) { return !std::isfinite(v) || v <= 0.0 || v >= 180.0; };
+  if (!req.mode.empty() && req.mode != "static" && req.mode != "dynamic" && !hysteresis) {
+    res.message = "mode = '" + req.mode + "': allowed static, dynamic, hysteresis, dynamic_hysteresis";
+  } else if (req.mode == "dynamic" && outside(req.theta_e_deg)) {
     res.message = "theta_e_deg = " + std::to_string(req.theta_e_deg) + ": allowed range (0, 180)";
-  } else if (req.mode != "dynamic" &&
-             (!std::isfinite(req.theta_deg) || req.theta_deg <= 0.0 || req.theta_deg >= 180.0)) {
+  } else if (hysteresis && outside(req.theta_a_deg)) {
+    res.message = "theta_a_deg = " + std::to_string(req.theta_a_deg) + ": allowed range (0, 180)";
+  } else if (hysteresis && (outside(req.theta_r_deg) || req.theta_r_deg > req.theta_a_deg)) {
+    res.message = "theta_r_deg = " + std::to_string(req.theta_r_deg) + ": allowed range (0, theta_a_deg = " +
+                  std::to_string(req.theta_a_deg) + "]";
+  } else if (!hysteresis && req.mode != "dynamic" && outside(req.theta_deg)) {
     res.message = "theta_deg = " + std::to_string(req.theta_deg) + ": allowed range (0, 180)";
   } else {
     std::lock_guard<std::mutex> lock(mutex_);
@@ -286,15 +300,28 @@ bool DropletSphNode::onSetContactAngle(SetContactAngle::Request& req, SetContact
       res.message = "this scene's wetting model is not 'corrected': theta_D cannot be set";
       return true;
     }
-    const bool dynamic = req.mode == "dynamic";
-    pendingAngle_ = AngleChange{dynamic, (dynamic ? req.theta_e_deg : req.theta_deg) / kDeg};
-    res.success = true;
-    res.message = dynamic ? "theta_D by Kistler's law around theta_e = " + std::to_string(req.theta_e_deg) +
-                                " degrees from the next step"
-                          : "theta_D = " + std::to_string(req.theta_deg) + " degrees from the next step";
+    if (hysteresis && scene.wetting.closure != WettingProps::Closure::LineForce) {
+      res.message = "mode = '" + req.mode + "' needs the scene's wetting.closure: line_force (this scene's is eq12)";
+      return true;
+    }
     WettingProps asked = scene.wetting;
-    asked.law = dynamic ? WettingProps::AngleLaw::Kistler : WettingProps::AngleLaw::Static;
-    (dynamic ? asked.thetaEDeg : asked.thetaDeg) = dynamic ? req.theta_e_deg : req.theta_deg;
+    if (hysteresis) {
+      asked.law = req.mode == "hysteresis" ? WettingProps::AngleLaw::Hysteresis : WettingProps::AngleLaw::KistlerHysteresis;
+      asked.thetaADeg = req.theta_a_deg, asked.thetaRDeg = req.theta_r_deg;
+      pendingAngle_ = AngleChange{asked.law, NAN, req.theta_r_deg / kDeg, req.theta_a_deg / kDeg};
+      res.message = std::string(req.mode == "hysteresis" ? "hysteresis" : "hysteresis with Kistler's law") +
+                    " between theta_r = " + std::to_string(req.theta_r_deg) + " and theta_a = " +
+                    std::to_string(req.theta_a_deg) + " degrees from the next step";
+    } else {
+      const bool dynamic = req.mode == "dynamic";
+      asked.law = dynamic ? WettingProps::AngleLaw::Kistler : WettingProps::AngleLaw::Static;
+      (dynamic ? asked.thetaEDeg : asked.thetaDeg) = dynamic ? req.theta_e_deg : req.theta_deg;
+      pendingAngle_ = AngleChange{asked.law, (dynamic ? req.theta_e_deg : req.theta_deg) / kDeg, NAN, NAN};
+      res.message = dynamic ? "theta_D by Kistler's law around theta_e = " + std::to_string(req.theta_e_deg) +
+                                  " degrees from the next step"
+                            : "theta_D = " + std::to_string(req.theta_deg) + " degrees from the next step";
+    }
+    res.success = true;
     const std::string note = angleRangeNote(asked);
     if (!note.empty()) {
       res.message += "; note: " + note;

@@ -40,7 +40,11 @@ struct Diagnostics {
   double contactAngleFitDeg = NAN;   // (a) circle fit to the interface above the wall band
   double contactAngleLocalDeg = NAN; // (b) line fit near the triple point, mean of the lines
   double contactAngleLeftDeg = NAN, contactAngleRightDeg = NAN;  // (b) per line (low / high s)
-  double thetaDDeg = NAN;            // theta_D the corrected model applies (NaN for other models)
+  double thetaDDeg = NAN;            // theta_D the corrected model applies (NaN for other models;
+                                     // hysteresis laws: the mean of the contact lines')
+  double thetaAdvancingDeg = NAN;    // hysteresis laws: this step's advancing and receding angles
+  double thetaRecedingDeg = NAN;     // (moved by eq. 16 under kistler_hysteresis), else NaN
+  Vec2 lineForceOnWalls = Vec2::Zero();  // closure line_force: the walls' reaction (Wetting::wallReaction)
   double contactLineSpeed = NAN;     // d(spread radius)/dt, smoothed (Wetting::lineSpeed)
   double contactLineCapillaryNumber = NAN;  // mu_liquid U / alpha of that speed
   double spreadFactor = NAN;         // contact-line diameter / initial drop diameter

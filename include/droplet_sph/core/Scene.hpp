@@ -37,15 +37,28 @@ struct PhaseProps {
 // ones; the fill phase takes what no body claims. A circle centred on a symmetry plane
 // is a half drop, centred on two of them a quarter drop.
 struct Body {
-  enum class Shape { Circle, Box } shape = Shape::Circle;
+  enum class Shape { Circle, Box, Cap } shape = Shape::Circle;
   int phase = kLiquid;
-  Vec2 center = Vec2::Zero();
-  double radius = 0.0;
+  Vec2 center = Vec2::Zero();  // circle: its centre; cap: the middle of its base on the wall
+  double radius = 0.0;         // circle: its radius; cap: R0 = sqrt(2 A / pi), the radius of
+                               // the half disc (90-degree cap) of the same area, so that D0 = 2 R0
   Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();  // box corners
   Vec2 velocity = Vec2::Zero();
+  // Cap: a circular segment of area `area` on a wall side, meeting it at thetaDeg inside the
+  // liquid (method.md 7): R = sqrt(A / (t - sin t cos t)), its circle's centre R cos t below
+  // the wall surface (above it for t > 90 degrees).
+  int wall = kBottom;
+  double area = 0.0, thetaDeg = 90.0;
+  Vec2 capCentre = Vec2::Zero(), wallNormal = Vec2::UnitY();  // normal into the fluid
+  double capRadius = 0.0;
 
   bool contains(const Vec2& p) const {
-    if (shape == Shape::Circle) return (p - center).squaredNorm() < radius * radius;
+    switch (shape) {
+      case Shape::Circle: return (p - center).squaredNorm() < radius * radius;
+      case Shape::Cap:
+        return (p - capCentre).squaredNorm() < capRadius * capRadius && wallNormal.dot(p - center) > 0.0;
+      case Shape::Box: break;
+    }
     return p.x() >= lo.x() && p.x() < hi.x() && p.y() >= lo.y() && p.y() < hi.y();
   }
 };
@@ -67,8 +80,26 @@ struct WettingProps {
   // theta_D fixed, or Kistler's law (eq. 16) around theta_e from the contact-line speed
   // (method.md 3), measured as the least-squares slope of the base half-width over the last
   // speedWindow of time (default 2% of the end time).
-  enum class AngleLaw { Static, Kistler } law = AngleLaw::Static;
+  // Hysteresis (needs closure LineForce): each line's theta_D is its own measured angle
+  // clamped to [theta_r, theta_a], so a line advances only at theta_a, recedes only at theta_r
+  // and feels no net force in between; KistlerHysteresis moves the two ends by eq. 16 with
+  // the line speed (advancing from theta_a, receding from theta_r by the mirrored form).
+  enum class AngleLaw { Static, Kistler, Hysteresis, KistlerHysteresis } law = AngleLaw::Static;
   double thetaEDeg = 90.0;
+  double thetaADeg = 90.0, thetaRDeg = 90.0;  // advancing, receding (hysteresis laws)
+  double pinningStiffness = 0.25;  // hysteresis laws: the line's holding force per displacement, alpha/dx
+  bool hysteresis() const { return law == AngleLaw::Hysteresis || law == AngleLaw::KistlerHysteresis; }
+  // How the wall imposes the angle at a contact line (method.md 2, 7):
+  //  Eq12:      the paper: eq. 12 normals at the contact-line particles (with eq. 13). The
+  //             line rests at theta_D only for 45-135 degrees (bench/RESULTS.md).
+  //  LineForce: Young's force, after the contact-line force of Huber et al. (2016): the wall
+  //             takes no wall-parallel surface-tension traction from the fluid's stress, and
+  //             each contact line gets the solid's own line force alpha cos(theta_D) along the
+  //             wall toward the gas, spread over the fluid near the triple point (reaction on
+  //             the wall). With the interface's own pull, -alpha cos(theta_act), the net
+  //             force at the line is alpha (cos theta_D - cos theta_act): zero at theta_D and
+  //             restoring on both sides at every angle. Eq. 12 and band scaling are unused.
+  enum class Closure { Eq12, LineForce } closure = Closure::Eq12;
   double speedWindow = 0.0;
   bool normalCorrection = true;  // eq. 12 at contact-line particles
   bool gradCCorrection = true;   // eq. 13: wall particles take the colour of the extended profile
@@ -143,10 +174,10 @@ struct Scene {
   double h() const { return hOverDx * dx; }
   double width() const { return xmax - xmin; }
   double height() const { return ymax - ymin; }
-  // The first liquid circle: the drop the diagnostics refer to (nullptr if none).
+  // The first liquid circle or cap: the drop the diagnostics refer to (nullptr if none).
   const Body* drop() const {
     for (const Body& b : bodies)
-      if (b.phase == kLiquid && b.shape == Body::Shape::Circle) return &b;
+      if (b.phase == kLiquid && b.shape != Body::Shape::Box) return &b;
     return nullptr;
   }
   // Coordinate of a side's line: x for left/right, y for bottom/top.

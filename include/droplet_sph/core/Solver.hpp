@@ -94,6 +94,11 @@ public:
   // Switches the corrected model to Kistler's law (eq. 16) around theta_e (radians, (0, pi))
   // from the next step; setContactAngle switches back to a fixed angle. Throws as above.
   void setDynamicContactAngle(double thetaE);
+  // Switches the corrected model to contact-angle hysteresis from the next step: receding
+  // theta_r, advancing theta_a (radians, 0 < theta_r <= theta_a < pi), static or with Kistler's
+  // law on both ends. Throws std::invalid_argument outside that, or when the scene's closure
+  // is not line_force.
+  void setHysteresis(double thetaR, double thetaA, bool kistler);
 
   // The state after the last step, and its restoration into a solver built from the same
   // scene: the next step() then continues exactly as the original run's did. Throws
@@ -139,6 +144,8 @@ private:
   long pairListBuilds_ = 0;
   std::vector<Vec2> rAtBuild_;       // fluid positions at the last pair-list build
   std::vector<double> invS2_, pTerm_;  // per particle 1/sigma^2, p/sigma^2 (force pass scratch)
+  // Per wall particle (index - nFluid): the tangent of the wall side it lies deepest behind.
+  std::vector<Vec2> wallTangent_;
   double sigma0_ = 0.0;
   double eta_[kNumPhases] = {0, 0, 0};
   double time_ = 0.0;

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "droplet_sph/core/DynamicAngle.hpp"
+#include "droplet_sph/core/Kernels.hpp"
 
 #include "droplet_sph/core/ParticleSet.hpp"
 #include "droplet_sph/core/Scene.hpp"
@@ -67,18 +68,31 @@ bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
 // and 0.5/45, bench/RESULTS.md "Contact-angle range"). With eq. 12 as written the rest at
 // theta_D is unstable outside 45-135 degrees and the drop stalls near the ends of that range
 // (15 degrees reaches ~41 at 0.5/30 and ~45 at 0.5/45, 175 ~122); wetting.band_scaling
-// extends the low end to 30.
+// extends the low end to 30. The line-force closure reaches 45-150 at 0.5/45 and 0.5/65 and
+// stalls below (36-39 degrees for 10-30) and above (154-158 for 160-170).
 constexpr double kReachedThetaMinDeg = 45.0, kReachedThetaMinBandScaledDeg = 30.0, kReachedThetaMaxDeg = 135.0;
+constexpr double kReachedLineForceMinDeg = 45.0, kReachedLineForceMaxDeg = 150.0;
 
-// "" unless the corrected model is asked for a theta_D (static) or theta_e (Kistler) outside
-// that range; then a one-line note naming the value, the range and what to expect.
+// "" unless the corrected model is asked for a theta_D (static), theta_e (Kistler) or a
+// hysteresis end (theta_r, theta_a) outside that range; then a one-line note naming the
+// value, the range and what to expect.
 std::string angleRangeNote(const WettingProps& w);
+
+// A contact line's pinning state under the hysteresis laws, kept to the next step.
+struct LineAnchor {
+  int wall = 0;
+  Vec2 point = Vec2::Zero(), towardGas = Vec2::Zero();
+  double u0 = 0;      // where the line was anchored, along towardGas (point . towardGas)
+  double force0 = 0;  // the line force there (per unit length, along towardGas)
+};
 
 // What a restart needs of the wetting state (the rest is rebuilt every step).
 struct WettingState {
   WettingProps::AngleLaw law = WettingProps::AngleLaw::Static;
   double theta = 0, thetaE = 0, lineSpeed = 0;
   std::deque<SlopeFilter::Sample> speedSamples;
+  double thetaA = 0, thetaR = 0;  // hysteresis laws (radians)
+  std::vector<LineAnchor> anchors;
 };
 
 class Wetting {
@@ -91,16 +105,43 @@ public:
   // the step at `time`.
   void update(ParticleSet& ps, double time);
   // Eq. 12 at the contact-line particles (liquid n, gas -n), keeping |gradC| (scaled per
-  // line with wetting.band_scaling); call after the surface stress is computed.
+  // line with wetting.band_scaling); call after the surface stress is computed. Closure
+  // Eq12 only.
   void correctNormals(ParticleSet& ps);
+  // Closure LineForce (Young's force, method.md 7): each contact line l gets the solid's line
+  // force F_l = alpha cos(theta_l) along the wall toward the gas, spread over the fluid near
+  // its triple point x_l with the kernel and the mass, a_i += F_l W(|r_i - x_l|) / sum_j m_j W(|r_j - x_l|)
+  // (ghosts in the sum, so that a line near a symmetry plane or periodic side shares its
+  // force with its image): every particle near the line is accelerated alike. Call after the
+  // accelerations; the walls take the reaction (wallReaction).
+  void applyLineForces(ParticleSet& ps, const Kernel& kernel);
+  // Per contact line (as contactLines()): the theta_D applied there, radians. Under the
+  // hysteresis laws the line force is a static friction: F_l = F_0 - k (u_l - u_0) with u the
+  // line's position toward the gas, anchored where it last slipped and held inside
+  // [alpha cos theta_a, alpha cos theta_r]; at a bound the anchor follows the line (it slips),
+  // so a line advances only at theta_a and recedes only at theta_r, and theta_l = acos(F_l / alpha).
+  // k = wetting.pinning_stiffness alpha / dx; a new line starts at the middle of the window.
+  const std::vector<double>& lineThetas() const { return lineTheta_; }
+  // The force the fluid exerts on the walls through the line forces this step (minus the
+  // total the fluid received): momentum lost by the fluid goes into the fixed walls.
+  Vec2 wallReaction() const { return wallReaction_; }
+  // The window of the hysteresis laws this step, radians: [receding, advancing] (under
+  // kistler_hysteresis moved by the line speed, eq. 16 and its mirror); NaN for other laws.
+  double thetaAdvancing() const { return thetaAdv_; }
+  double thetaReceding() const { return thetaRec_; }
+  // The hysteresis pair (radians, 0 < theta_r <= theta_a < pi) from now on, static or with
+  // Kistler's law on both ends; needs closure LineForce.
+  void setHysteresis(double thetaR, double thetaA, bool kistler);
 
   const std::vector<WallSide>& walls() const { return walls_; }
   const std::vector<ContactLine>& contactLines() const { return lines_; }
-  double thetaD() const { return theta_; }  // radians
+  double thetaD() const { return theta_; }  // radians (hysteresis: the mean of the lines')
   // A fixed theta_D (radians) from now on.
-  void setStatic(double theta) { law_ = WettingProps::AngleLaw::Static, theta_ = theta; }
+  void setStatic(double theta) { law_ = WettingProps::AngleLaw::Static, theta_ = theta, thetaAdv_ = thetaRec_ = NAN; }
   // Kistler's law around theta_e (radians) from now on.
-  void setKistler(double thetaE) { law_ = WettingProps::AngleLaw::Kistler, thetaE_ = thetaE; }
+  void setKistler(double thetaE) {
+    law_ = WettingProps::AngleLaw::Kistler, thetaE_ = thetaE, thetaAdv_ = thetaRec_ = NAN;
+  }
   WettingProps::AngleLaw law() const { return law_; }
   double thetaE() const { return thetaE_; }  // radians (the law's; NaN while static)
   // Contact-line speed d(base half-width)/dt, positive when advancing, smoothed over
@@ -109,10 +150,13 @@ public:
   // Ca = mu_liquid U / alpha of that speed (eq. 16).
   double lineCapillaryNumber() const;
 
-  WettingState state() const { return {law_, theta_, thetaE_, lineSpeed_, speed_.samples()}; }
+  WettingState state() const {
+    return {law_, theta_, thetaE_, lineSpeed_, speed_.samples(), thetaA_, thetaR_, anchors_};
+  }
   void restore(const WettingState& s) {
     law_ = s.law, theta_ = s.theta, thetaE_ = s.thetaE, lineSpeed_ = s.lineSpeed;
     speed_.restore(s.speedSamples);
+    thetaA_ = s.thetaA, thetaR_ = s.thetaR, anchors_ = s.anchors;
   }
 
 private:
@@ -122,10 +166,17 @@ private:
   std::vector<FirstLayer> layers_;
   // Per fluid particle: the index of the contact line whose eq. 12 zone holds it, or -1.
   std::vector<int32_t> zoneLine_;
+  // The window of the hysteresis laws at the current line speed.
+  void updateWindow();
   WettingProps::AngleLaw law_;
   double theta_, thetaE_;
+  double thetaA_, thetaR_;        // the hysteresis pair (radians)
+  double thetaAdv_, thetaRec_;    // this step's window (NaN unless a hysteresis law)
   SlopeFilter speed_;
   double lineSpeed_;
+  std::vector<double> lineTheta_;
+  std::vector<LineAnchor> anchors_;
+  Vec2 wallReaction_ = Vec2::Zero();
 };
 
 }  // namespace droplet_sph

@@ -70,8 +70,9 @@ private:
   long stepBudget_ = 0;                   // "step N": steps still to take before pausing
   bool resetRequested_ = false;
   struct AngleChange {
-    bool dynamic;  // Kistler's law around theta (theta_e), else a fixed theta_D
-    double theta;  // radians
+    WettingProps::AngleLaw law;
+    double theta;           // radians: theta_D (static), theta_e (kistler)
+    double thetaR, thetaA;  // radians (hysteresis laws)
   };
   std::optional<AngleChange> pendingAngle_;
   std::unique_ptr<Scene> pendingScene_;

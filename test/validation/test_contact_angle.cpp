@@ -1,0 +1,76 @@
+// The line-force closure over the angle range and the hysteresis laws (issue: the contact
+// angle over the whole range), at 0.5/30 so that they fit in CI; the full sweep is
+// bench/angle_range.sh (bench/RESULTS.md, contact-angle range). References: the exact caps of
+// method.md 7 (Analysis exactCap) for the drop's own simulated area.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../core/TestUtil.hpp"
+
+using namespace droplet_sph;
+
+namespace {
+
+constexpr double kDeg = kPi / 180.0;
+
+struct AngleRun {
+  std::map<std::string, double> m;
+  std::vector<Diagnostics> history;
+  double area = 0;  // the mirrored liquid area
+};
+
+AngleRun run(const std::string& file, const Overrides& o) {
+  const Scene scene = loadSceneFile(test::sourcePath(file), o);
+  AngleRun r;
+  r.m = test::runCaseMetrics(scene, nullptr, &r.history);  // throws BlowUpError on NaN / escape
+  r.area = 2.0 * r.history.front().liquidArea;
+  for (const Diagnostics& d : r.history) {
+    EXPECT_EQ(d.wallPenetrations, 0u) << d.time;
+    EXPECT_TRUE(std::isfinite(d.kineticEnergyLiquid)) << d.time;
+  }
+  std::cout << file << ": angle fit " << r.m.at("contact_angle_fit_deg") << ", D/D0 " << r.m.at("spread_factor") << "\n";
+  return r;
+}
+
+// D/D0 of the exact cap of the run's area at theta (D0 = 0.5, the relax60 drop).
+double exactSpread(const AngleRun& r, double thetaDeg) { return exactCap(r.area, thetaDeg * kDeg).wetted / 0.5; }
+
+TEST(ContactAngle, LineForceHolds150ThatEq12Cannot) {
+  // The relax60 half drop switched from 90 to theta_D = 150 (theta175.yaml at 0.5/30). Eq. 12
+  // stalls at 134 there (bench/RESULTS.md); the line force: 150.75 degrees, D/D0 -13% at
+  // 0.5/30 (0.5/45: 151.14, -10.7%; the base is 9 particles wide at 0.5/30, and the first-layer
+  // base length is short by about one particle at each end).
+  // Tolerances 3 degrees (the closure's stated range) and 20%.
+  const AngleRun r = run("config/scenes/hard/theta175.yaml",
+                    {{"resolution.dx", "0.5/30"}, {"wetting.theta_deg", "150"}, {"wetting.closure", "line_force"}});
+  EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 150.0, 3.0);
+  EXPECT_NEAR(r.m.at("spread_factor") / exactSpread(r, 150), 1.0, 0.20);
+}
+
+TEST(ContactAngle, HysteresisAdvancesToThetaAAndStops) {
+  // A 90-degree cap with theta_a = 70, theta_r = 40 (cap_hysteresis.yaml at 0.5/30, t = 4):
+  // spreads at theta_a and stays there. Measured 68.9 degrees, D/D0 +2.9% of the 70-degree cap.
+  // Tolerances 2.5 degrees and 5%; and the last 40% of the run moves the base by < 0.5 dx.
+  const AngleRun r = run("config/scenes/cap_hysteresis.yaml", {{"resolution.dx", "0.5/30"}});
+  EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 70.0, 2.5);
+  EXPECT_NEAR(r.m.at("spread_factor") / exactSpread(r, 70), 1.0, 0.05);
+  double lo = 1e9, hi = -1e9;
+  for (const Diagnostics& d : r.history)
+    if (d.time >= 2.4) lo = std::min(lo, d.spreadRadius), hi = std::max(hi, d.spreadRadius);
+  EXPECT_LT(hi - lo, 0.5 * 0.5 / 30);
+}
+
+TEST(ContactAngle, HysteresisPinsACapInsideTheWindow) {
+  // A 60-degree cap inside [40, 80]: the lines do not move. Measured: the base half-width
+  // stays within 0.3 dx of its start over t = 4. Tolerance: 0.5 dx (the issue's goal).
+  const AngleRun r = run("config/scenes/cap_hysteresis.yaml", {{"resolution.dx", "0.5/30"}, {"bodies.0.theta_deg", "60"},
+                                                          {"wetting.theta_a_deg", "80"}, {"wetting.theta_r_deg", "40"}});
+  const double start = r.history.front().spreadRadius;
+  double drift = 0;
+  for (const Diagnostics& d : r.history) drift = std::max(drift, std::abs(d.spreadRadius - start));
+  EXPECT_LT(drift, 0.5 * 0.5 / 30);
+  EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 60.0, 3.0);  // the cap keeps its angle
+}
+
+}  // namespace
