@@ -95,6 +95,7 @@ if(DROPLET_SPH_BUILD_TESTS)
     add_rostest_gtest(ros_node_test test/ros/node.test test/ros/test_node.cpp test/ros/test_conversions.cpp)
     target_link_libraries(ros_node_test droplet_sph_ros ${catkin_LIBRARIES} GTest::gtest)
     add_dependencies(ros_node_test droplet_sph_node)
+    target_compile_definitions(ros_node_test PRIVATE DROPLET_SPH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     add_custom_target(ros_tests_all ALL DEPENDS ros_node_test)
   endif()
   add_test(NAME unit.cli_blowup_exits_3_and_keeps_output

@@ -13,6 +13,7 @@
 
 #include "droplet_sph/ContactAngle.h"
 #include "droplet_sph/Control.h"
+#include "droplet_sph/LoadScene.h"
 #include "droplet_sph/SetContactAngle.h"
 #include "droplet_sph/SolverStatus.h"
 #include "droplet_sph/SpreadFactor.h"
@@ -237,6 +238,42 @@ TEST(Node, RecordedBagHoldsTheTopics) {
   // 5 s at 20 Hz, minus the recorder's start-up: at least 40 of each.
   for (const char* t : {"/droplet_sph/particles", "/droplet_sph/status", "/droplet_sph/contact_angle"})
     EXPECT_GE(count[t], 40) << t;
+}
+
+TEST(Node, HysteresisModeOnALineForceScene) {
+  // The default scene's closure is eq12: a hysteresis request is refused, naming the closure.
+  SetContactAngle srv;
+  srv.request.mode = "hysteresis";
+  srv.request.theta_a_deg = 75.0, srv.request.theta_r_deg = 45.0;
+  ASSERT_TRUE(call("/droplet_sph/set_contact_angle", srv));
+  EXPECT_FALSE(srv.response.success);
+  EXPECT_NE(srv.response.message.find("closure: line_force"), std::string::npos) << srv.response.message;
+  // A line-force scene (the hysteresis cap), then the pair through the service: the node's
+  // ~contact_angle reports it, and a reversed pair is refused.
+  LoadScene load;
+  load.request.path = std::string(DROPLET_SPH_SOURCE_DIR) + "/config/scenes/cap_hysteresis.yaml";
+  ASSERT_TRUE(call("/droplet_sph/load_scene", load));
+  ASSERT_TRUE(load.response.success) << load.response.message;
+  ASSERT_TRUE(control("resume"));
+  ASSERT_TRUE(waitFor([] { return std::abs(get(&Latest::angle).theta_a_deg - 70.0) < 1e-9; }, 10.0))
+      << get(&Latest::angle).theta_a_deg;  // the scene's own pair first
+  ASSERT_TRUE(call("/droplet_sph/set_contact_angle", srv));
+  EXPECT_TRUE(srv.response.success) << srv.response.message;
+  EXPECT_TRUE(waitFor([] {
+    const ContactAngle a = get(&Latest::angle);
+    return std::abs(a.theta_a_deg - 75.0) < 1e-9 && std::abs(a.theta_r_deg - 45.0) < 1e-9;
+  }, 10.0));
+  srv.request.theta_r_deg = 80.0;
+  ASSERT_TRUE(call("/droplet_sph/set_contact_angle", srv));
+  EXPECT_FALSE(srv.response.success);
+  EXPECT_NE(srv.response.message.find("theta_r_deg = 80"), std::string::npos) << srv.response.message;
+  // Every applied angle stays inside the window.
+  for (int k = 0; k < 10; ++k) {
+    const double theta = get(&Latest::angle).theta_d_deg;
+    EXPECT_GE(theta, 45.0 - 1e-6);
+    EXPECT_LE(theta, 75.0 + 1e-6);
+    ros::WallDuration(0.1).sleep();
+  }
 }
 
 }  // namespace

@@ -38,9 +38,9 @@ double exactSpread(const AngleRun& r, double thetaDeg) { return exactCap(r.area,
 
 TEST(ContactAngle, LineForceHolds150ThatEq12Cannot) {
   // The relax60 half drop switched from 90 to theta_D = 150 (theta175.yaml at 0.5/30). Eq. 12
-  // stalls at 134 there (bench/RESULTS.md); the line force: 150.75 degrees, D/D0 -13% at
-  // 0.5/30 (0.5/45: 151.14, -10.7%; the base is 9 particles wide at 0.5/30, and the first-layer
-  // base length is short by about one particle at each end).
+  // stalls at 134 there (bench/RESULTS.md); the line force: 151.59 degrees, D/D0 0.3219 at
+  // 0.5/30, -11% (0.5/45: 151.14, -10.7%; the base is 11 particles wide at 0.5/30, and the
+  // first-layer base length comes out about one particle short).
   // Tolerances 3 degrees (the closure's stated range) and 20%.
   const AngleRun r = run("config/scenes/hard/theta175.yaml",
                     {{"resolution.dx", "0.5/30"}, {"wetting.theta_deg", "150"}, {"wetting.closure", "line_force"}});
