@@ -30,8 +30,8 @@ for label, folder in series:
             continue
         theta = float(name[len("theta"):])
         pts.append((theta, fit, s["spread_factor"], s["spread_factor_exact"]))
-        rows.append([label, theta, "%.2f" % fit, "%.4f" % s["spread_factor"], "%.4f" % s["spread_factor_exact"]])
     pts.sort()
+    rows += [[label, "%g" % p[0], "%.2f" % p[1], "%.4f" % p[2], "%.4f" % p[3]] for p in pts]
     ax.plot([p[0] for p in pts], [p[1] for p in pts], "o-", label=label)
     bx.plot([p[0] for p in pts], [100 * (p[2] / p[3] - 1) for p in pts], "o-", label=label)
 ax.plot([0, 180], [0, 180], "k:", lw=1, label="reached = imposed")
