@@ -1,0 +1,27 @@
+#!/usr/bin/env bash
+# Sliding onset of a 2D drop on an inclined wall with contact-angle hysteresis (method.md 7):
+# config/scenes/incline.yaml (full drop, theta_r 80, theta_a 110, line-force closure, closed
+# box) with gravity g0 = 11.66 tilted by beta, one run per beta at DX (default the scene's
+# 0.5/30). The exact onset in 2D: (rho_l - rho_g) g0 A sin(beta_c) = alpha (cos theta_r -
+# cos theta_a), beta_c = 30.0 degrees here. bench/incline.py prints, per beta, the liquid's
+# centre-of-mass speed along the wall over the last third of the run. One thread per run,
+# JOBS at a time; about 3 minutes of one core per run at 0.5/30.
+#   bash bench/incline.sh [JOBS] [DX]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+JOBS=${1:-$(nproc)}
+DX=${2:-0.5/30}
+BETAS=(${BETAS:-10 20 25 30 35 40 50})
+[[ -x build/devel/lib/droplet_sph/droplet_sph_run ]] || bash scripts/build.sh
+OUT=bench/out/incline/${DX//\//_}
+mkdir -p "$OUT/bin"
+cp build/devel/lib/droplet_sph/droplet_sph_run build/devel/lib/libdroplet_sph_core.so "$OUT/bin/"
+run_beta() {
+  local beta=$1 g
+  g=$(/usr/bin/python3 -c "import math; b = math.radians($beta); print('[%.6f, %.6f]' % (11.66 * math.sin(b), -11.66 * math.cos(b)))")
+  LD_LIBRARY_PATH=$OUT/bin "$OUT/bin/droplet_sph_run" config/scenes/incline.yaml --out "$OUT/beta$beta" --threads 1 \
+    --set resolution.dx="$DX" --set "gravity=$g" > "$OUT/beta$beta.log" 2>&1 || echo "beta $beta: exit $? (see $OUT/beta$beta.log)"
+}
+export -f run_beta; export OUT DX
+printf '%s\n' "${BETAS[@]}" | xargs -P "$JOBS" -I{} bash -c 'run_beta {}'
+/usr/bin/python3 bench/incline.py "$OUT" "${BETAS[@]}"
