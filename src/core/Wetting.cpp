@@ -345,7 +345,7 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel) {
   };
   for (size_t i = 0; i < ps.nFluid; ++i) visit(i);
   for (size_t i = ps.ghostBegin(); i < ps.size(); ++i) visit(i);
-  // The line forces: the same acceleration for every fluid particle within the support of a line.
+  // The line forces: an acceleration that depends only on the distance to the line's point.
   std::vector<Vec2> accel(nl, Vec2::Zero());  // F_l / sum_j m_j W_j
   for (size_t l = 0; l < nl; ++l)
     if (massW[l] > 0.0) accel[l] = alpha * std::cos(lineTheta_[l]) / massW[l] * lines_[l].towardGas;

@@ -112,8 +112,8 @@ public:
   // force F_l = alpha cos(theta_l) along the wall toward the gas, spread over the fluid near
   // its triple point x_l with the kernel and the mass, a_i += F_l W(|r_i - x_l|) / sum_j m_j W(|r_j - x_l|)
   // (ghosts in the sum, so that a line near a symmetry plane or periodic side shares its
-  // force with its image): every particle near the line is accelerated alike. Call after the
-  // accelerations; the walls take the reaction (wallReaction).
+  // force with its image): the acceleration depends on the distance to x_l only, not on the
+  // phase's density. Call after the accelerations; the walls take the reaction (wallReaction).
   void applyLineForces(ParticleSet& ps, const Kernel& kernel);
   // Per contact line (as contactLines()): the theta_D applied there, radians. Under the
   // hysteresis laws the line force is a static friction: F_l = F_0 - k (u_l - u_0) with u the
