@@ -104,6 +104,12 @@ if(DROPLET_SPH_BUILD_TESTS)
   add_test(NAME unit.cli_restart_after_sigkill_is_bit_identical
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/check_restart.sh $<TARGET_FILE:droplet_sph_run>
             ${CMAKE_CURRENT_SOURCE_DIR}/config/scenes/impact_water.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_test_restart)
+  # The same with contact-angle hysteresis: the lines' pinning anchors survive the restart.
+  add_test(NAME unit.cli_restart_with_hysteresis_is_bit_identical
+    COMMAND ${CMAKE_COMMAND} -E env CHECKPOINT_EVERY=0.1
+            bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/check_restart.sh $<TARGET_FILE:droplet_sph_run>
+            ${CMAKE_CURRENT_SOURCE_DIR}/config/scenes/cap_hysteresis.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_test_restart_hysteresis
+            --set resolution.dx=0.5/30 --set output.frame_interval=0.05 --end-time 0.3)
 endif()
 
 # ---------------------------------------------------------------- benchmarks

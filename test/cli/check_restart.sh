@@ -2,15 +2,20 @@
 # Checkpoint/restart is bit-identical (issue 8): run A uninterrupted; run B with periodic
 # checkpoints, killed with SIGKILL once its first checkpoint exists; run C restarted from
 # that checkpoint (with another thread count). The final frames of A and C must be equal
-# to the last bit, field by field. The scene is the coarse water impact under Kistler's
-# law, so the wetting state (theta_D, the speed filter) must survive the restart too.
+# to the last bit, field by field. By default the scene is the coarse water impact under
+# Kistler's law, so the wetting state (theta_D, the speed filter) must survive the restart
+# too; `CHECKPOINT_EVERY` and further arguments (the run options) give another case, e.g. the
+# hysteresis cap, whose pinning anchors must survive as well.
 set -u
 run=$1; scene=$2; out=$3
+shift 3
 rm -rf "$out" && mkdir -p "$out"
 opts=(--set resolution.dx=1125e-6/30 --set wetting.angle_law=kistler --set wetting.theta_e_deg=80
       --set wetting.speed_window=3e-5 --set output.frame_interval=1e-4 --end-time 3e-4)
+(( $# > 0 )) && opts=("$@")
+every=${CHECKPOINT_EVERY:-1e-4}
 "$run" "$scene" --out "$out/A" "${opts[@]}" --threads 1 2> "$out/A.log" || { cat "$out/A.log"; exit 1; }
-"$run" "$scene" --out "$out/B" "${opts[@]}" --threads 1 --checkpoint-every 1e-4 2> "$out/B.log" &
+"$run" "$scene" --out "$out/B" "${opts[@]}" --threads 1 --checkpoint-every "$every" 2> "$out/B.log" &
 pid=$!
 for _ in $(seq 600); do
   [[ -f $out/B/checkpoint.h5 ]] && break
