@@ -6,6 +6,7 @@
 #include <rosbag/view.h>
 #include <sensor_msgs/PointCloud2.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
@@ -17,6 +18,7 @@
 #include "droplet_sph/SetContactAngle.h"
 #include "droplet_sph/SolverStatus.h"
 #include "droplet_sph/SpreadFactor.h"
+#include "droplet_sph/core/DynamicAngle.hpp"
 
 using namespace droplet_sph;
 
@@ -147,14 +149,22 @@ TEST(Node, DynamicModeAppliesKistlersLaw) {
   ASSERT_TRUE(control("resume"));
   ASSERT_TRUE(setAngle(0.0, "dynamic", 75.0));  // theta_deg is unused in dynamic mode
   // Kistler's law gives theta_e while the line rests or recedes and more while it
-  // advances; the default scene's line moves at ~0.05 at most (Ca = mu U / alpha < 0.01),
-  // which keeps theta_D below ~85 degrees.
-  ASSERT_TRUE(waitFor([] { return get(&Latest::angle).theta_d_deg < 85.0; }, 5.0))  // the last test set 120
+  // advances: theta_D = f_H(Ca + f_H^-1(theta_e)), Ca = mu U / alpha (default scene: mu 0.15,
+  // alpha 1). How fast the line moves depends on how long the last test held 120 degrees
+  // (wall-clock timing), so theta_D is checked against the law at the published line speed:
+  // at or above theta_e, and at most the law's value at the largest speed seen around it
+  // (plus 20%: the angle and speed topics come from neighbouring snapshots).
+  ASSERT_TRUE(waitFor([] { return get(&Latest::angle).theta_d_deg < 119.0; }, 5.0))  // the last test set 120
       << get(&Latest::angle).theta_d_deg;
+  const double thetaE = 75.0 * M_PI / 180.0;
   for (int k = 0; k < 10; ++k) {
+    const double u0 = get(&Latest::spread).contact_line_speed;
     const double theta = get(&Latest::angle).theta_d_deg;
+    const double u1 = get(&Latest::spread).contact_line_speed;
+    const double uMax = 1.2 * std::max({0.0, std::isfinite(u0) ? u0 : 0.0, std::isfinite(u1) ? u1 : 0.0});
     EXPECT_GE(theta, 75.0 - 1e-9);
-    EXPECT_LT(theta, 85.0);
+    EXPECT_LE(theta, droplet_sph::kistlerAngle(0.15 * uMax / 1.0, thetaE) * 180.0 / M_PI + 0.5)
+        << "line speed " << u0 << " .. " << u1;
     ros::WallDuration(0.1).sleep();
   }
   EXPECT_TRUE(std::isfinite(get(&Latest::spread).contact_line_speed));
