@@ -431,7 +431,7 @@ Scene buildScene(const YAML::Node& root) {
       fail(w.key("theta_r_deg"), w.child("theta_r_deg"),
            "the receding angle must not exceed theta_a_deg = " + num(wp.thetaADeg));
     // Under the dynamic law theta_D starts at theta_e (the line is at rest); under hysteresis
-    // theta_deg is unused (each line's angle comes from its own measured angle).
+    // theta_deg is unused (each line's angle comes from its pinning force).
     wp.thetaDeg = w.number("theta_deg", corrected && !kistler && !hyst ? std::nullopt
                                                                        : std::optional<double>(kistler ? wp.thetaEDeg : 90.0),
                            0, 180, true, true);

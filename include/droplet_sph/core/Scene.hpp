@@ -80,10 +80,11 @@ struct WettingProps {
   // theta_D fixed, or Kistler's law (eq. 16) around theta_e from the contact-line speed
   // (method.md 3), measured as the least-squares slope of the base half-width over the last
   // speedWindow of time (default 2% of the end time).
-  // Hysteresis (needs closure LineForce): each line's theta_D is its own measured angle
-  // clamped to [theta_r, theta_a], so a line advances only at theta_a, recedes only at theta_r
-  // and feels no net force in between; KistlerHysteresis moves the two ends by eq. 16 with
-  // the line speed (advancing from theta_a, receding from theta_r by the mirrored form).
+  // Hysteresis (needs closure LineForce): each line's force is a static friction held
+  // between alpha cos(theta_a) and alpha cos(theta_r) (Wetting::lineThetas), so a line
+  // advances only at theta_a, recedes only at theta_r and stays pinned in between;
+  // KistlerHysteresis moves the two ends by eq. 16 with the line speed (advancing from
+  // theta_a, receding from theta_r by the mirrored form).
   enum class AngleLaw { Static, Kistler, Hysteresis, KistlerHysteresis } law = AngleLaw::Static;
   double thetaEDeg = 90.0;
   double thetaADeg = 90.0, thetaRDeg = 90.0;  // advancing, receding (hysteresis laws)
