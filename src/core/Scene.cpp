@@ -242,8 +242,10 @@ PhaseProps readPhase(MapReader& r, int phase) {
 
 // A cap body (method.md 7): on a wall side, its base centred at `at` along that wall.
 void readCap(const Scene& s, MapReader& r, Body& b) {
-  const std::string wall = r.text("wall", std::string("bottom"), {"left", "right", "bottom", "top"});
-  b.wall = wall == "left" ? kLeft : wall == "right" ? kRight : wall == "bottom" ? kBottom : kTop;
+  const std::string wall = r.text("wall", std::string(sideName(kBottom)),
+                                  {sideName(kLeft), sideName(kRight), sideName(kBottom), sideName(kTop)});
+  for (int side = 0; side < 4; ++side)
+    if (wall == sideName(side)) b.wall = side;
   if (!s.isWall(b.wall))
     fail(r.key("wall"), r.child("wall"), "the " + wall + " side is not a wall (no_slip or free_slip) in this scene");
   b.area = r.number("area", std::nullopt, 0, kInf, true);

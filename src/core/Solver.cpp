@@ -127,13 +127,9 @@ void Solver::fillLattice() {
     ps_.id[w] = static_cast<int32_t>(w);
   }
   wallTangent_.assign(ps_.nWall, Vec2::Zero());
-  for (size_t k = 0; k < ps_.nWall; ++k) {
-    double depth = 0.0;
-    for (const WallSide& w : wetting_.walls()) {
-      const double d = -w.height(walls[k].r);
-      if (d > depth) depth = d, wallTangent_[k] = w.tangent;
-    }
-  }
+  for (size_t k = 0; k < ps_.nWall; ++k)
+    if (const int side = deepestWall(wetting_.walls(), walls[k].r); side >= 0)
+      wallTangent_[k] = wetting_.walls()[side].tangent;
 }
 
 namespace {

@@ -26,6 +26,16 @@ std::vector<WallSide> wallSides(const Scene& scene) {
   return out;
 }
 
+int deepestWall(const std::vector<WallSide>& walls, const Vec2& p) {
+  int k = -1;
+  double depth = 0.0;
+  for (size_t w = 0; w < walls.size(); ++w) {
+    const double d = -walls[w].height(p);
+    if (d > depth) depth = d, k = static_cast<int>(w);
+  }
+  return k;
+}
+
 std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& scene,
                                           const std::vector<WallSide>& walls, std::vector<FirstLayer>* layers) {
   const double dx = scene.dx, band = kernelSupportInH(scene.kernel) * scene.h();
@@ -266,12 +276,7 @@ void Wetting::update(ParticleSet& ps, double time) {
   // on that wall it takes the wall's first-layer majority (gas when the drop does not touch).
 #pragma omp parallel for schedule(static)
   for (size_t i = ps.wallBegin(); i < ps.ghostBegin(); ++i) {
-    int k = -1;
-    double depth = 0.0;
-    for (size_t w = 0; w < walls_.size(); ++w) {
-      const double d = -walls_[w].height(ps.r[i]);
-      if (d > depth) depth = d, k = static_cast<int>(w);
-    }
+    const int k = deepestWall(walls_, ps.r[i]);
     if (k < 0) continue;
     const ContactLine* cl = nearestLine(lines_, k, walls_[k].s(ps.r[i]));
     if (!cl) {
