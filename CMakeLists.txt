@@ -38,9 +38,14 @@ if(DROPLET_SPH_WITH_ROS)
     CATKIN_DEPENDS roscpp std_msgs sensor_msgs message_runtime)
 endif()
 
-# Executables land in build/devel/lib/droplet_sph in both modes (where catkin and rosrun
-# look for them), so scripts have one path.
-set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/devel/lib/${PROJECT_NAME})
+# Executables land in the devel space's lib/droplet_sph in both modes (where catkin, rosrun
+# and roslaunch look for them), so scripts have one path. scripts/build.sh puts the devel
+# space at the repository's devel/ (CATKIN_DEVEL_PREFIX): rosrun ignores everything below a
+# package's own build/ folder.
+if(NOT DEFINED CATKIN_DEVEL_PREFIX)
+  set(CATKIN_DEVEL_PREFIX ${CMAKE_BINARY_DIR}/devel)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CATKIN_DEVEL_PREFIX}/lib/${PROJECT_NAME})
 
 # ---------------------------------------------------------------- core (no ROS)
 file(GLOB CORE_SOURCES CONFIGURE_DEPENDS src/core/*.cpp)
@@ -60,6 +65,16 @@ if(DROPLET_SPH_WITH_ROS)
   add_dependencies(droplet_sph_ros ${PROJECT_NAME}_generate_messages_cpp)
   add_executable(droplet_sph_node src/droplet_sph_node.cpp)
   target_link_libraries(droplet_sph_node droplet_sph_ros)
+
+  # The install space (catkin's layout): `cmake --install build --prefix DIR`, then
+  # `source DIR/setup.bash`, and rosrun / roslaunch work from there.
+  install(TARGETS droplet_sph_node droplet_sph_run
+          RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  install(TARGETS droplet_sph_core droplet_sph_ros
+          ARCHIVE DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+          LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
+  install(DIRECTORY include/droplet_sph/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
+  install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
 endif()
 
 # ---------------------------------------------------------------- tests
@@ -97,6 +112,11 @@ if(DROPLET_SPH_BUILD_TESTS)
     add_dependencies(ros_node_test droplet_sph_node)
     target_compile_definitions(ros_node_test PRIVATE DROPLET_SPH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     add_custom_target(ros_tests_all ALL DEPENDS ros_node_test)
+    # rosrun from the devel space, rosrun and roslaunch from the install space (issue 15).
+    add_test(NAME ros.rosrun_from_devel_and_install_space
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/check_rosrun.sh ${CMAKE_CURRENT_SOURCE_DIR}
+              ${CMAKE_BINARY_DIR} ${CATKIN_DEVEL_PREFIX} ${CMAKE_BINARY_DIR}/check_rosrun)
+    set_tests_properties(ros.rosrun_from_devel_and_install_space PROPERTIES TIMEOUT 600)
   endif()
   add_test(NAME unit.cli_blowup_exits_3_and_keeps_output
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/check_blowup.sh $<TARGET_FILE:droplet_sph_run>

@@ -16,18 +16,16 @@ JOBS=${1:-$(nproc)}
 DX=${2:-0.5/30}
 EXTRA=${3:-}
 ANGLES=(${ANGLES:-10 15 20 30 45 60 90 120 135 150 160 165 170})
-[[ -x build/devel/lib/droplet_sph/droplet_sph_run ]] || bash scripts/build.sh
 OUT=bench/out/angle_range/${DX//\//_}${EXTRA:+_${EXTRA//[^A-Za-z0-9]/_}}
-mkdir -p "$OUT/bin"
-# A private copy of the binaries, so that rebuilding build/ during the runs changes nothing.
-cp build/devel/lib/droplet_sph/droplet_sph_run build/devel/lib/libdroplet_sph_core.so "$OUT/bin/"
+mkdir -p "$OUT"
+BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
 run_angle() {
   local theta=$1 scene=config/scenes/hard/theta175.yaml
   (( theta < 60 )) && scene=config/scenes/hard/theta15.yaml
-  LD_LIBRARY_PATH=$OUT/bin "$OUT/bin/droplet_sph_run" "$scene" --out "$OUT/theta$theta" --threads 1 \
+  LD_LIBRARY_PATH=$BIN "$BIN/droplet_sph_run" "$scene" --out "$OUT/theta$theta" --threads 1 \
     --set resolution.dx="$DX" --set wetting.theta_deg="$theta" ${EXTRA:+--set "$EXTRA"} > "$OUT/theta$theta.log" 2>&1 \
     || echo "theta $theta: exit $? (see $OUT/theta$theta.log)"
 }
-export -f run_angle; export OUT DX EXTRA
+export -f run_angle; export OUT BIN DX EXTRA
 printf '%s\n' "${ANGLES[@]}" | xargs -P "$JOBS" -I{} bash -c 'run_angle {}'
 /usr/bin/python3 bench/angle_range.py "$OUT" "${ANGLES[@]}"

@@ -11,7 +11,7 @@ JOBS=${1:-$(nproc)}
 shift || true
 NS=("$@")
 (( ${#NS[@]} )) || NS=(45 65 85 105)
-RUN=build/devel/lib/droplet_sph/droplet_sph_run
+RUN=devel/lib/droplet_sph/droplet_sph_run
 [[ -x $RUN ]] || bash scripts/build.sh
 OUT=bench/out/convergence
 mkdir -p "$OUT"

@@ -13,18 +13,16 @@ JOBS=${1:-$(nproc)}
 shift || true
 CASES=("$@")
 (( ${#CASES[@]} )) || CASES=(glycerin sessile90_long ratio1000 theta15 merge60 theta175 corner60 coarse25)
-[[ -x build/devel/lib/droplet_sph/droplet_sph_run ]] || bash scripts/build.sh
 OUT=bench/out/hard
-mkdir -p "$OUT/bin"
-# A private copy of the binaries, so that rebuilding build/ during the runs changes nothing.
-cp build/devel/lib/droplet_sph/droplet_sph_run build/devel/lib/libdroplet_sph_core.so "$OUT/bin/"
+mkdir -p "$OUT"
+BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
 run_case() {
   local name=$1 scene=config/scenes/hard/$1.yaml
   [[ $name == glycerin ]] && scene=config/scenes/impact_glycerin.yaml
-  LD_LIBRARY_PATH=$OUT/bin /usr/bin/time -f "%e s, %M KiB" -o "$OUT/$name.time" \
-    "$OUT/bin/droplet_sph_run" "$scene" --out "$OUT/$name" --threads 1 > "$OUT/$name.log" 2>&1 \
+  LD_LIBRARY_PATH=$BIN /usr/bin/time -f "%e s, %M KiB" -o "$OUT/$name.time" \
+    "$BIN/droplet_sph_run" "$scene" --out "$OUT/$name" --threads 1 > "$OUT/$name.log" 2>&1 \
     || echo "$name: exit $? (see $OUT/$name.log)"
 }
-export -f run_case; export OUT
+export -f run_case; export OUT BIN
 printf '%s\n' "${CASES[@]}" | xargs -P "$JOBS" -I{} bash -c 'run_case {}'
 /usr/bin/python3 bench/hard_cases.py "$OUT"

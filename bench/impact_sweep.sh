@@ -13,7 +13,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=${1:-$(nproc)}
 N=${2:-100}
-RUN=build/devel/lib/droplet_sph/droplet_sph_run
+RUN=devel/lib/droplet_sph/droplet_sph_run
 [[ -x $RUN ]] || bash scripts/build.sh
 OUT=bench/out/impact_n$N
 mkdir -p "$OUT"

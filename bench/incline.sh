@@ -12,16 +12,15 @@ cd "$(dirname "$0")/.."
 JOBS=${1:-$(nproc)}
 DX=${2:-0.5/30}
 BETAS=(${BETAS:-10 20 25 30 35 40 50})
-[[ -x build/devel/lib/droplet_sph/droplet_sph_run ]] || bash scripts/build.sh
 OUT=bench/out/incline/${DX//\//_}
-mkdir -p "$OUT/bin"
-cp build/devel/lib/droplet_sph/droplet_sph_run build/devel/lib/libdroplet_sph_core.so "$OUT/bin/"
+mkdir -p "$OUT"
+BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
 run_beta() {
   local beta=$1 g
   g=$(/usr/bin/python3 -c "import math; b = math.radians($beta); print('[%.6f, %.6f]' % (11.66 * math.sin(b), -11.66 * math.cos(b)))")
-  LD_LIBRARY_PATH=$OUT/bin "$OUT/bin/droplet_sph_run" config/scenes/incline.yaml --out "$OUT/beta$beta" --threads 1 \
+  LD_LIBRARY_PATH=$BIN "$BIN/droplet_sph_run" config/scenes/incline.yaml --out "$OUT/beta$beta" --threads 1 \
     --set resolution.dx="$DX" --set "gravity=$g" > "$OUT/beta$beta.log" 2>&1 || echo "beta $beta: exit $? (see $OUT/beta$beta.log)"
 }
-export -f run_beta; export OUT DX
+export -f run_beta; export OUT BIN DX
 printf '%s\n' "${BETAS[@]}" | xargs -P "$JOBS" -I{} bash -c 'run_beta {}'
 /usr/bin/python3 bench/incline.py "$OUT" "${BETAS[@]}"

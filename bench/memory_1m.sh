@@ -7,10 +7,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 STEPS=${1:-20}
-[[ -x build/devel/lib/droplet_sph/droplet_sph_run ]] || bash scripts/build.sh
+[[ -x devel/lib/droplet_sph/droplet_sph_run ]] || bash scripts/build.sh
 OUT=bench/out/memory_1m
 # laplace.yaml's dt at this resolution is the capillary limit: ~8e-6 (h = 1.3e-3).
-build/devel/lib/droplet_sph/droplet_sph_run config/scenes/laplace.yaml --out "$OUT" \
+devel/lib/droplet_sph/droplet_sph_run config/scenes/laplace.yaml --out "$OUT" \
   --set resolution.dx=1/1000 --set time.dt=1e-6 --set time.end="$STEPS"e-6 --set output.interval="$STEPS"e-6 \
   --set output.frames=false > "$OUT.log" 2>&1
 /usr/bin/python3 - "$OUT/summary.json" <<'PY'

@@ -2,7 +2,7 @@
 // model) at dx = 0.5/65 after 200 steps. The neighbour search (cell grid, pair-list build,
 // the per-step refresh of a kept list), the kernel, and one whole step with the time of each
 // of its passes as counters (ms per step). Argument: OpenMP threads. About a minute:
-//   build/devel/lib/droplet_sph/micro_bench --benchmark_min_time=1
+//   devel/lib/droplet_sph/micro_bench --benchmark_min_time=1
 #include <benchmark/benchmark.h>
 #include <omp.h>
 

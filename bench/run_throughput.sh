@@ -3,5 +3,5 @@
 # 2 threads. Prints Google Benchmark's table; bench/RESULTS.md quotes one such run.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-[[ -x build/devel/lib/droplet_sph/bench_throughput ]] || bash scripts/build.sh
-build/devel/lib/droplet_sph/bench_throughput --benchmark_min_time=3 "$@"
+[[ -x devel/lib/droplet_sph/bench_throughput ]] || bash scripts/build.sh
+devel/lib/droplet_sph/bench_throughput --benchmark_min_time=3 "$@"

@@ -16,18 +16,16 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=${1:-2}
-[[ -x build/devel/lib/droplet_sph/droplet_sph_run ]] || bash scripts/build.sh
 OUT=bench/out/speed_vs_error
-mkdir -p "$OUT/bin"
-# A private copy of the binaries, so that rebuilding build/ during the runs changes nothing.
-cp build/devel/lib/droplet_sph/droplet_sph_run build/devel/lib/libdroplet_sph_core.so "$OUT/bin/"
+mkdir -p "$OUT"
+BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
 run_case() {
   local name=$1
   shift
-  LD_LIBRARY_PATH=$OUT/bin "$OUT/bin/droplet_sph_run" "$@" --out "$OUT/$name" --threads 1 \
+  LD_LIBRARY_PATH=$BIN "$BIN/droplet_sph_run" "$@" --out "$OUT/$name" --threads 1 \
     --set output.frames=false > "$OUT/$name.log" 2>&1 || echo "$name: exit $? (see $OUT/$name.log)"
 }
-export -f run_case; export OUT
+export -f run_case; export OUT BIN
 {
   for k in "quintic 1.0" "wendland_c2 1.3"; do
     set -- $k

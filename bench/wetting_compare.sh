@@ -8,7 +8,7 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 DX=${1:-0.5/65}
 JOBS=${2:-$(nproc)}
-RUN=build/devel/lib/droplet_sph/droplet_sph_run
+RUN=devel/lib/droplet_sph/droplet_sph_run
 [[ -x $RUN ]] || bash scripts/build.sh
 OUT=bench/out/wetting_${DX//\//_}
 mkdir -p "$OUT"

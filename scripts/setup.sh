@@ -8,7 +8,7 @@ PACKAGES=(
   # ROS 1 from Debian's archive (node, messages, rostest)
   catkin ros-base-dev libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libstd-srvs-dev
   ros-message-generation librostest-dev python3-rostest python3-roslaunch python3-rosbag librosbag-dev
-  rosbash
+  rosbash python3-sensor-msgs  # rostopic echo / hz of the PointCloud2 topic
   # tools, plots
   hdf5-tools python3-h5py python3-matplotlib python3-numpy
 )

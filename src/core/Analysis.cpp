@@ -243,27 +243,33 @@ std::vector<std::pair<std::string, double>> caseMetrics(const Scene& scene,
   }
 
   if (scene.velocityField.on) {
-    std::vector<double> t, xc, ax;
+    // The period and damping come from the liquid's quadrupole moment (the interface's mode-2
+    // shape), which a full, half or quarter drop shows alike; the centre of mass moves only
+    // in a modelled part (the paper's amplitude reading), the semi-axis is a second reading.
+    std::vector<double> t, shape, xc, ax;
     for (const Diagnostics& d : history) {
       t.push_back(d.time);
+      shape.push_back(d.deformation);
       xc.push_back(d.liquidCentreOfMass.x());
       ax.push_back(d.semiAxisX);
     }
     const double w0 = dropModeOmega0(2, alpha, in.rho0, out.rho0, R);
     const double gamma = dropModeDamping(2, in.mu, out.mu, in.rho0, out.rho0, R);
-    const double window = 0.15 * 2 * kPi / w0;
-    const Oscillation com = analyseOscillation(t, xc, scene.velocityField.atTime, window);
-    const Oscillation axis = analyseOscillation(t, ax, scene.velocityField.atTime, window);
-    m.push_back({"period", com.period});
+    const double window = 0.15 * 2 * kPi / w0, start = scene.velocityField.atTime;
+    const Oscillation mode = analyseOscillation(t, shape, start, window);
+    const Oscillation com = analyseOscillation(t, xc, start, window);
+    const Oscillation axis = analyseOscillation(t, ax, start, window);
+    m.push_back({"period", mode.period});
     m.push_back({"period_exact", 2 * kPi / w0});  // inviscid mode 2
     m.push_back({"period_viscous_theory", dampedPeriod(w0, gamma)});
+    m.push_back({"period_centre_of_mass", com.period});
     m.push_back({"period_semi_axis", axis.period});
-    m.push_back({"oscillation_extrema", com.extrema});
+    m.push_back({"oscillation_extrema", mode.extrema});
+    m.push_back({"damping_rate", mode.dampingRate});
+    m.push_back({"damping_rate_theory", gamma});
     m.push_back({"amplitude", com.amplitude});
     m.push_back({"amplitude_half_range", com.halfRange});
     m.push_back({"amplitude_semi_axis", axis.amplitude});
-    m.push_back({"damping_rate", com.dampingRate});
-    m.push_back({"damping_rate_theory", gamma});
   }
   return m;
 }

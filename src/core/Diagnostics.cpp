@@ -229,7 +229,7 @@ Diagnostics measure(const Solver& solver) {
       if (w.height(r) < band) return true;
     return false;
   };
-  double mass = 0, pIn = 0, pOut = 0, nIn = 0, nOut = 0, extent = 0;
+  double mass = 0, pIn = 0, pOut = 0, nIn = 0, nOut = 0, extent = 0, quadrupole = 0;
   Vec2 com = Vec2::Zero();
   for (size_t i = 0; i < ps.nFluid; ++i) {
     const Vec2 rel = ps.r[i] - c;
@@ -237,13 +237,15 @@ Diagnostics measure(const Solver& solver) {
     if (ps.phase[i] == kLiquid) {
       mass += ps.m[i];
       com += ps.m[i] * ps.r[i];
+      const Vec2 fromStart = ps.r[i] - drop->center;
+      quadrupole += ps.m[i] * (fromStart.x() * fromStart.x() - fromStart.y() * fromStart.y());
       if (dist < R - band && !nearWall(ps.r[i])) pIn += ps.p[i], nIn += 1;
       if (std::abs(rel.y()) < dx) extent = std::max(extent, std::abs(rel.x()) + 0.5 * dx);
     } else if (dist > R + band && !nearWall(ps.r[i])) {
       pOut += ps.p[i], nOut += 1;
     }
   }
-  if (mass > 0) d.liquidCentreOfMass = com / mass;
+  if (mass > 0) d.liquidCentreOfMass = com / mass, d.deformation = quadrupole / mass;
   if (extent > 0) d.semiAxisX = extent;
   if (nIn > 0 && nOut > 0) d.pressureJump = pIn / nIn - pOut / nOut;
   return d;

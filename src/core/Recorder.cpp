@@ -109,6 +109,7 @@ void Recorder::writeRow(const Diagnostics& d) {
     row.insert(row.end(), {{"liquid_com_x", d.liquidCentreOfMass.x()},
                            {"liquid_com_y", d.liquidCentreOfMass.y()},
                            {"semi_axis_x", d.semiAxisX},
+                           {"deformation", d.deformation},
                            {"pressure_jump", d.pressureJump}});
   }
   if (contactDiagnostics_) {

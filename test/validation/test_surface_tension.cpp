@@ -103,6 +103,32 @@ TEST(SurfaceTension, OscillatingRodPeriod) {
   EXPECT_GT(m["amplitude"], 0.004);  // the drop was really set oscillating (paper: 0.012)
 }
 
+// Issue 13 item 5: the same drop modelled whole (no symmetry planes, the whole 1 x 1 box)
+// must oscillate like the quarter. Its centre of mass does not move, so the analysis reads the
+// interface (the liquid's quadrupole moment); before, it reported the centre-of-mass noise
+// (period 0.19, a negative damping rate).
+TEST(SurfaceTension, OscillatingRodFullDropMatchesQuarter) {
+  const auto quarter = test::runCaseMetrics(scene("rod.yaml", {{"time.end", "1.0"}}));
+  const auto full = test::runCaseMetrics(
+      scene("rod.yaml", {{"time.end", "1.0"},
+                         {"domain.xmax", "1"},
+                         {"domain.ymax", "1"},
+                         {"boundaries.left", "no_slip"},
+                         {"boundaries.bottom", "no_slip"},
+                         {"bodies", "[{shape: circle, phase: liquid, center: [0.5, 0.5], radius: 0.1875}]"},
+                         {"velocity_field.center", "[0.5, 0.5]"}}));
+  std::cout << "rod quarter / full: period " << quarter.at("period") << " / " << full.at("period")
+            << ", damping " << quarter.at("damping_rate") << " / " << full.at("damping_rate")
+            << ", centre-of-mass amplitude " << quarter.at("amplitude") << " / " << full.at("amplitude") << "\n";
+  ASSERT_GE(full.at("oscillation_extrema"), 3);
+  // The mirror images of the quarter are the full drop (symmetry planes are exact mirrors;
+  // measured 0.3635 both): 1% allows the no-slip vs mirror difference at the far walls only.
+  EXPECT_NEAR(full.at("period") / quarter.at("period"), 1.0, 0.01);
+  EXPECT_GT(full.at("damping_rate"), 0.0);
+  EXPECT_NEAR(full.at("damping_rate") / quarter.at("damping_rate"), 1.0, 0.05);  // measured 6.32 both
+  EXPECT_LT(std::abs(full.at("amplitude")), 1e-6);  // a full drop's centre stays put (momentum)
+}
+
 TEST(SurfaceTension, MomentumConservedToRoundOff) {
   Scene sc = scene("laplace.yaml", {{"resolution.dx", "1/24"}});
   Solver s(sc);

@@ -27,6 +27,10 @@ struct Diagnostics {
   // The drop (the scene's first liquid circle; NaN where the scene has none).
   Vec2 liquidCentreOfMass = Vec2::Constant(NAN);
   double semiAxisX = NAN;         // extent of the liquid along the horizontal line through the drop centre
+  double deformation = NAN;       // sum m ((x - cx)^2 - (y - cy)^2) / sum m over the liquid, about the
+                                  // drop's initial centre: the mode-2 shape of a free drop, read the
+                                  // same for a full, half or quarter drop (mirror images add to it
+                                  // what the modelled part holds); zero for a circle
   double pressureJump = NAN;      // mean p of liquid with |r - c| < R - support minus mean p
                                   // of gas with |r - c| > R + support (method.md 5, laplace)
   double capillaryNumber = NAN;   // mu_liquid |u|max / alpha, |u|max over all fluid (spurious currents at rest)

@@ -1,0 +1,58 @@
+#!/usr/bin/env bash
+# rosrun and roslaunch as a user types them, under a real master (issue 15 item 1):
+#  1. from the devel space: rosrun droplet_sph droplet_sph_node, its topics decoded by
+#     rostopic (the PointCloud2 too: python3-sensor-msgs);
+#  2. from the install space `cmake --install BUILD_DIR` makes (at the configured
+#     CMAKE_INSTALL_PREFIX: catkin writes its setup files there), in a clean environment:
+#     rospack finds the installed package, rosrun and roslaunch start the installed node.
+# Each run: the default scene cut to t = END, exit_at_end, so the node exits 0 by itself.
+#   check_rosrun.sh SOURCE_DIR BUILD_DIR DEVEL_DIR WORK_DIR
+set -euo pipefail
+SRC=$1 BUILD=$2 DEVEL=$3 WORK=$4
+END=${END:-0.02}
+rm -rf "$WORK" && mkdir -p "$WORK"
+sed "s/^time: .*/time: {dt: 7e-5, end: $END}/" "$SRC/config/scenes/default.yaml" > "$WORK/short.yaml"
+fail() { echo "check_rosrun: $*"; exit 1; }
+
+# A master of our own on a free port; everything started in a clean environment.
+PORT=$(/usr/bin/python3 -c 'import socket; s = socket.socket(); s.bind(("127.0.0.1", 0)); print(s.getsockname()[1])')
+in_env() {  # SETUP_BASH COMMAND...: run COMMAND with only that setup file sourced
+  local setup=$1; shift
+  env -i PATH=/usr/bin:/bin HOME="$WORK" ROS_HOME="$WORK/ros_home" ROS_HOSTNAME=127.0.0.1 \
+    ROS_MASTER_URI=http://127.0.0.1:$PORT bash -c "source '$setup' && exec $*"
+}
+in_env "$DEVEL/setup.bash" "roscore -p $PORT" > "$WORK/roscore.log" 2>&1 &
+MASTER=$!
+trap 'kill $MASTER 2>/dev/null; wait 2>/dev/null' EXIT
+for _ in $(seq 50); do in_env "$DEVEL/setup.bash" rosparam list > /dev/null 2>&1 && break; sleep 0.2; done
+
+# 1. devel space: rosrun, then the topics as rostopic reads them.
+in_env "$DEVEL/setup.bash" "rosrun droplet_sph droplet_sph_node _scene:=$WORK/short.yaml _exit_at_end:=false" \
+  > "$WORK/devel_node.log" 2>&1 &
+NODE=$!
+in_env "$DEVEL/setup.bash" "timeout 30 rostopic echo -n 1 /droplet_sph_node/contact_angle" > "$WORK/angle.txt" \
+  || fail "rostopic echo contact_angle failed (devel space): $(tail -3 "$WORK/devel_node.log")"
+grep -q "theta_d_deg: 59.99" "$WORK/angle.txt" || fail "contact_angle without theta_d_deg 60: $(head -20 "$WORK/angle.txt")"
+in_env "$DEVEL/setup.bash" "timeout 30 rostopic echo -n 1 --noarr /droplet_sph_node/particles" > "$WORK/cloud.txt" 2>&1 \
+  || fail "rostopic echo of the PointCloud2 failed: $(tail -3 "$WORK/cloud.txt")"
+grep -q "point_step: 32" "$WORK/cloud.txt" || fail "PointCloud2 not decoded: $(head -20 "$WORK/cloud.txt")"
+in_env "$DEVEL/setup.bash" "rosnode kill /droplet_sph_node" > /dev/null
+wait $NODE || fail "the node did not shut down cleanly on rosnode kill: $(tail -3 "$WORK/devel_node.log")"
+echo "check_rosrun: devel space: rosrun started the node, contact_angle and the PointCloud2 decoded"
+
+# 2. install space, in an environment with nothing of the devel space.
+PREFIX=$(sed -n 's/^CMAKE_INSTALL_PREFIX:PATH=//p' "$BUILD/CMakeCache.txt")
+rm -rf "$PREFIX"
+cmake --install "$BUILD" > "$WORK/install.log" 2>&1 || fail "cmake --install failed: $(tail -5 "$WORK/install.log")"
+INST=$PREFIX/setup.bash
+found=$(in_env "$INST" "rospack find droplet_sph")
+[[ $found == "$PREFIX/share/droplet_sph" ]] || fail "rospack find droplet_sph gave '$found', not the install space"
+in_env "$INST" "timeout 120 rosrun droplet_sph droplet_sph_node _scene:=$WORK/short.yaml _exit_at_end:=true" \
+  > "$WORK/install_rosrun.log" 2>&1 || fail "rosrun from the install space failed: $(tail -5 "$WORK/install_rosrun.log")"
+grep -q "finished at t = $END" "$WORK/install_rosrun.log" || fail "installed node (rosrun) did not finish: $(tail -5 "$WORK/install_rosrun.log")"
+in_env "$INST" "timeout 120 roslaunch -p $PORT droplet_sph droplet_sph.launch scene:=$WORK/short.yaml exit_at_end:=true" \
+  > "$WORK/install_roslaunch.log" 2>&1 || fail "roslaunch from the install space failed: $(tail -5 "$WORK/install_roslaunch.log")"
+grep -q "finished at t = $END" "$WORK/install_roslaunch.log" || fail "installed node (roslaunch) did not finish: $(tail -5 "$WORK/install_roslaunch.log")"
+grep -q "$PREFIX/lib/droplet_sph/droplet_sph_node" <(in_env "$INST" "rosrun --prefix 'echo' droplet_sph droplet_sph_node" 2>&1) \
+  || fail "rosrun in the install space does not resolve to the installed binary"
+echo "check_rosrun: install space: rospack, rosrun and roslaunch use $PREFIX"
