@@ -21,7 +21,8 @@ find_package(yaml-cpp REQUIRED)
 find_package(OpenMP REQUIRED)
 
 if(DROPLET_SPH_WITH_ROS)
-  find_package(catkin QUIET COMPONENTS roscpp std_msgs sensor_msgs message_generation rostest rosbag)
+  find_package(catkin QUIET COMPONENTS roscpp std_msgs sensor_msgs message_generation rostest rosbag
+                                     dynamic_reconfigure)
   if(NOT catkin_FOUND)
     message(WARNING "catkin/roscpp not found: building the ROS-free core only")
     set(DROPLET_SPH_WITH_ROS OFF)
@@ -32,10 +33,11 @@ if(DROPLET_SPH_WITH_ROS)
   add_message_files(DIRECTORY msg FILES ContactAngle.msg SpreadFactor.msg SolverStatus.msg)
   add_service_files(DIRECTORY srv FILES SetContactAngle.srv Control.srv LoadScene.srv SaveSnapshot.srv)
   generate_messages(DEPENDENCIES std_msgs)
+  generate_dynamic_reconfigure_options(cfg/DropletSph.cfg)  # live tuning (the node's DropletSphConfig)
   catkin_package(
     INCLUDE_DIRS include
     LIBRARIES droplet_sph_core
-    CATKIN_DEPENDS roscpp std_msgs sensor_msgs message_runtime)
+    CATKIN_DEPENDS roscpp std_msgs sensor_msgs message_runtime dynamic_reconfigure)
 endif()
 
 # Executables land in the devel space's lib/droplet_sph in both modes (where catkin, rosrun
@@ -62,7 +64,7 @@ if(DROPLET_SPH_WITH_ROS)
   add_library(droplet_sph_ros src/ros/DropletSphNode.cpp src/ros/RosConversions.cpp)
   target_include_directories(droplet_sph_ros PUBLIC ${catkin_INCLUDE_DIRS} ${CATKIN_DEVEL_PREFIX}/include)
   target_link_libraries(droplet_sph_ros droplet_sph_core ${catkin_LIBRARIES})
-  add_dependencies(droplet_sph_ros ${PROJECT_NAME}_generate_messages_cpp)
+  add_dependencies(droplet_sph_ros ${PROJECT_NAME}_generate_messages_cpp ${PROJECT_NAME}_gencfg)
   add_executable(droplet_sph_node src/droplet_sph_node.cpp)
   target_link_libraries(droplet_sph_node droplet_sph_ros)
 

@@ -13,6 +13,7 @@
   <depend>roscpp</depend>
   <depend>std_msgs</depend>
   <depend>sensor_msgs</depend>
+  <depend>dynamic_reconfigure</depend>
   <depend>eigen</depend>
   <depend>hdf5</depend>
   <depend>yaml-cpp</depend>

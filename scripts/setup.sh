@@ -9,6 +9,7 @@ PACKAGES=(
   catkin ros-base-dev libroscpp-dev libstd-msgs-dev libsensor-msgs-dev libstd-srvs-dev
   ros-message-generation librostest-dev python3-rostest python3-roslaunch python3-rosbag librosbag-dev
   rosbash python3-sensor-msgs  # rostopic echo / hz of the PointCloud2 topic
+  libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure  # live tuning (cfg/)
   # tools, plots
   hdf5-tools python3-h5py python3-matplotlib python3-numpy
 )

@@ -17,6 +17,13 @@ namespace droplet_sph {
 namespace {
 constexpr double kDeg = 180.0 / kPi;
 
+// The reconfigure fields of a scene's contact-angle law.
+void showWetting(const WettingProps& w, DropletSphConfig& c) {
+  const char* laws[] = {"static", "dynamic", "hysteresis", "dynamic_hysteresis"};  // AngleLaw's order
+  c.angle_law = laws[static_cast<int>(w.law)];
+  c.theta_deg = w.thetaDeg, c.theta_e_deg = w.thetaEDeg, c.theta_a_deg = w.thetaADeg, c.theta_r_deg = w.thetaRDeg;
+}
+
 double totalMass(const Solver& s) {
   const Diagnostics d = measure(s);
   return d.massLiquid + d.massGas;
@@ -73,6 +80,12 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   services_.push_back(pnh.advertiseService("load_scene", &DropletSphNode::onLoadScene, this));
   services_.push_back(pnh.advertiseService("save_snapshot", &DropletSphNode::onSaveSnapshot, this));
   timer_ = nh.createWallTimer(ros::WallDuration(1.0 / publishRate_), &DropletSphNode::onPublish, this);
+  // Live tuning: the fields start from the scene's wetting law and the parameters.
+  showWetting(scene_.wetting, inForce_);
+  inForce_.publish_rate = publishRate_, inForce_.paused = !autostart_;
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<DropletSphConfig>>(reconfigureMutex_, pnh);
+  reconfigure_->updateConfig(inForce_);
+  reconfigure_->setCallback([this](DropletSphConfig& c, uint32_t level) { onReconfigure(c, level); });
   worker_ = std::thread(&DropletSphNode::solverLoop, this);
   ROS_INFO("droplet_sph_node: scene '%s', %zu fluid + %zu wall particles, publishing at %.1f Hz in frame '%s'",
            scene_.name.c_str(), solver_->particles().nFluid, solver_->particles().nWall, publishRate_,
@@ -279,6 +292,20 @@ void DropletSphNode::onPublish(const ros::WallTimerEvent&) {
 // ------------------------------------------------------------------ services
 
 bool DropletSphNode::onSetContactAngle(SetContactAngle::Request& req, SetContactAngle::Response& res) {
+  applyAngle(req, res);
+  if (res.success) {
+    showInReconfigure([&](DropletSphConfig& c) {
+      c.angle_law = req.mode.empty() ? "static" : req.mode;
+      if (c.angle_law == "static") c.theta_deg = req.theta_deg;
+      if (c.angle_law == "dynamic") c.theta_e_deg = req.theta_e_deg;
+      if (c.angle_law == "hysteresis" || c.angle_law == "dynamic_hysteresis")
+        c.theta_a_deg = req.theta_a_deg, c.theta_r_deg = req.theta_r_deg;
+    });
+  }
+  return true;
+}
+
+void DropletSphNode::applyAngle(const SetContactAngle::Request& req, SetContactAngle::Response& res) {
   res.success = false;
   const bool hysteresis = req.mode == "hysteresis" || req.mode == "dynamic_hysteresis";
   auto outside = [](double v) { return !std::isfinite(v) || v <= 0.0 || v >= 180.0; };
@@ -298,11 +325,11 @@ bool DropletSphNode::onSetContactAngle(SetContactAngle::Request& req, SetContact
     const Scene& scene = pendingScene_ ? *pendingScene_ : scene_;
     if (scene.wetting.model != WettingProps::Model::Corrected) {
       res.message = "this scene's wetting model is not 'corrected': theta_D cannot be set";
-      return true;
+      return;
     }
     if (hysteresis && scene.wetting.closure != WettingProps::Closure::LineForce) {
       res.message = "mode = '" + req.mode + "' needs the scene's wetting.closure: line_force (this scene's is eq12)";
-      return true;
+      return;
     }
     WettingProps asked = scene.wetting;
     if (hysteresis) {
@@ -328,10 +355,16 @@ bool DropletSphNode::onSetContactAngle(SetContactAngle::Request& req, SetContact
       ROS_WARN("droplet_sph_node: %s", note.c_str());
     }
   }
-  return true;
 }
 
 bool DropletSphNode::onControl(Control::Request& req, Control::Response& res) {
+  applyControl(req, res);
+  if (res.success && (req.command == "pause" || req.command == "start" || req.command == "resume"))
+    showInReconfigure([&](DropletSphConfig& c) { c.paused = req.command == "pause"; });
+  return true;
+}
+
+void DropletSphNode::applyControl(const Control::Request& req, Control::Response& res) {
   std::lock_guard<std::mutex> lock(mutex_);
   res.success = true;
   const std::string& c = req.command;
@@ -366,7 +399,52 @@ bool DropletSphNode::onControl(Control::Request& req, Control::Response& res) {
     res.success = false;
     res.message = "command = '" + c + "': allowed start, pause, resume, step, reset";
   }
-  return true;
+}
+
+void DropletSphNode::onReconfigure(DropletSphConfig& config, uint32_t level) {
+  boost::recursive_mutex::scoped_lock lock(reconfigureMutex_);
+  if (level == ~0u) {  // the server's first call: show what is in force, change nothing
+    config = inForce_;
+    return;
+  }
+  constexpr uint32_t kAngle = 1, kRate = 2, kPause = 4;  // as in cfg/DropletSph.cfg
+  if (level & kAngle) {
+    SetContactAngle::Request req;
+    SetContactAngle::Response res;
+    req.mode = config.angle_law, req.theta_deg = config.theta_deg, req.theta_e_deg = config.theta_e_deg;
+    req.theta_a_deg = config.theta_a_deg, req.theta_r_deg = config.theta_r_deg;
+    applyAngle(req, res);
+    if (res.success) {
+      ROS_INFO("droplet_sph_node: reconfigure: %s", res.message.c_str());
+      inForce_.angle_law = config.angle_law, inForce_.theta_deg = config.theta_deg;
+      inForce_.theta_e_deg = config.theta_e_deg, inForce_.theta_a_deg = config.theta_a_deg;
+      inForce_.theta_r_deg = config.theta_r_deg;
+    } else {
+      ROS_WARN("droplet_sph_node: reconfigure refused: %s", res.message.c_str());
+    }
+  }
+  if (level & kRate) {
+    publishRate_ = config.publish_rate;  // the server clamps it to the .cfg's [0.1, 1000]
+    timer_.setPeriod(ros::WallDuration(1.0 / publishRate_));
+    inForce_.publish_rate = publishRate_;
+  }
+  if (level & kPause) {
+    Control::Request req;
+    Control::Response res;
+    req.command = config.paused ? "pause" : "resume";
+    applyControl(req, res);
+    if (res.success)
+      inForce_.paused = config.paused;
+    else
+      ROS_WARN("droplet_sph_node: reconfigure refused: %s", res.message.c_str());
+  }
+  config = inForce_;  // what was refused returns to the value in force
+}
+
+void DropletSphNode::showInReconfigure(const std::function<void(DropletSphConfig&)>& change) {
+  boost::recursive_mutex::scoped_lock lock(reconfigureMutex_);
+  change(inForce_);
+  if (reconfigure_) reconfigure_->updateConfig(inForce_);
 }
 
 bool DropletSphNode::onLoadScene(LoadScene::Request& req, LoadScene::Response& res) {
@@ -378,15 +456,18 @@ bool DropletSphNode::onLoadScene(LoadScene::Request& req, LoadScene::Response& r
   try {
     auto scene = std::make_unique<Scene>(req.path.empty() ? loadSceneText(req.yaml) : loadSceneFile(req.path));
     Solver probe(*scene);  // a scene that cannot even start is refused here
-    std::lock_guard<std::mutex> lock(mutex_);
+    std::unique_lock<std::mutex> lock(mutex_);
     res.message = "loaded scene '" + scene->name + "' (" + std::to_string(probe.particles().nFluid) + " fluid particles)";
     const std::string note = angleRangeNote(scene->wetting);
     if (!note.empty()) {
       res.message += "; note: " + note;
       ROS_WARN("droplet_sph_node: scene '%s': %s", scene->name.c_str(), note.c_str());
     }
+    const WettingProps wetting = scene->wetting;
     pendingScene_ = std::move(scene);
     res.success = true;
+    lock.unlock();
+    showInReconfigure([&](DropletSphConfig& c) { showWetting(wetting, c); });
   } catch (const std::exception& e) {
     res.message = e.what();
   }

@@ -1,5 +1,7 @@
 // rostest of droplet_sph_node: topics and their rates, services, bad requests, rapid
-// calls, and the recorded bag (read back with the rosbag API).
+// calls, live tuning through dynamic_reconfigure (its real server and client), and the
+// recorded bag (read back with the rosbag API).
+#include <dynamic_reconfigure/client.h>
 #include <gtest/gtest.h>
 #include <ros/ros.h>
 #include <rosbag/bag.h>
@@ -14,6 +16,7 @@
 
 #include "droplet_sph/ContactAngle.h"
 #include "droplet_sph/Control.h"
+#include "droplet_sph/DropletSphConfig.h"
 #include "droplet_sph/LoadScene.h"
 #include "droplet_sph/SetContactAngle.h"
 #include "droplet_sph/SolverStatus.h"
@@ -191,6 +194,73 @@ TEST(Node, BadRequestsAreRefusedAndTheNodeKeepsRunning) {
   EXPECT_NE(msg.find("note: theta_D = 20 degrees is outside"), std::string::npos) << msg;
   EXPECT_TRUE(setAngle(90.0, "static", 0.0, &msg));
   EXPECT_EQ(msg.find("note"), std::string::npos) << msg;
+}
+
+// Live tuning with dynamic_reconfigure: the same checks as the services, a refused change
+// returns to the value in force while the run goes on, and a service call shows in the config.
+TEST(Node, ReconfigureTunesTheRunThroughTheSameChecks) {
+  std::mutex m;
+  DropletSphConfig shown;
+  int updates = 0;
+  dynamic_reconfigure::Client<DropletSphConfig> client("/droplet_sph", [&](const DropletSphConfig& c) {
+    std::lock_guard<std::mutex> lock(m);
+    shown = c, ++updates;
+  });
+  DropletSphConfig c;
+  ASSERT_TRUE(client.getCurrentConfiguration(c, ros::Duration(10.0)));
+  EXPECT_EQ(c.angle_law, "static");
+  EXPECT_NEAR(c.theta_deg, 90.0, 1e-9);  // the last test's service call shows here
+  ASSERT_TRUE(control("resume"));
+
+  c.theta_deg = 75.0;
+  ASSERT_TRUE(client.setConfiguration(c));
+  EXPECT_NEAR(c.theta_deg, 75.0, 1e-9);  // accepted: the server's reply keeps it
+  EXPECT_TRUE(waitFor([] { return std::abs(get(&Latest::angle).theta_d_deg - 75.0) < 1e-9; }, 5.0));
+
+  // Hysteresis needs the line_force closure; the default scene's is eq12: refused.
+  c.angle_law = "hysteresis", c.theta_a_deg = 80.0, c.theta_r_deg = 50.0;
+  ASSERT_TRUE(client.setConfiguration(c));
+  EXPECT_EQ(c.angle_law, "static");
+  EXPECT_NEAR(c.theta_deg, 75.0, 1e-9);
+  const uint64_t before = get(&Latest::status).step;
+  EXPECT_TRUE(waitFor([&] { return get(&Latest::status).step > before + 5; }, 10.0));  // still running
+  EXPECT_NEAR(get(&Latest::angle).theta_d_deg, 75.0, 1e-9);
+  EXPECT_EQ(get(&Latest::status).state, "running");
+
+  // The publish rate: 5 Hz measured over 3 s, then back to the rostest's 20.
+  c.publish_rate = 5.0;
+  ASSERT_TRUE(client.setConfiguration(c));
+  ros::WallDuration(0.5).sleep();
+  const int n0 = get(&Latest::statusCount);
+  ros::WallDuration(3.0).sleep();
+  const double rate = (get(&Latest::statusCount) - n0) / 3.0;
+  EXPECT_NEAR(rate, 5.0, 1.5) << "measured " << rate << " Hz";  // +-1.5: whole messages in 3 s, a loaded CI machine
+  c.publish_rate = 20.0;
+  ASSERT_TRUE(client.setConfiguration(c));
+
+  // Pause and resume.
+  c.paused = true;
+  ASSERT_TRUE(client.setConfiguration(c));
+  EXPECT_TRUE(waitFor([] { return get(&Latest::status).state == "paused"; }, 5.0));
+  const uint64_t held = freshStatus().step;
+  ros::WallDuration(0.5).sleep();
+  EXPECT_EQ(freshStatus().step, held);
+  c.paused = false;
+  ASSERT_TRUE(client.setConfiguration(c));
+  EXPECT_TRUE(waitFor([&] { return get(&Latest::status).step > held; }, 10.0));
+
+  // A service call shows in the reconfigure fields (what rqt_reconfigure displays).
+  ASSERT_TRUE(setAngle(90.0));
+  EXPECT_TRUE(waitFor([&] {
+    std::lock_guard<std::mutex> lock(m);
+    return std::abs(shown.theta_deg - 90.0) < 1e-9;
+  }, 5.0));
+  ASSERT_TRUE(control("pause"));
+  EXPECT_TRUE(waitFor([&] {
+    std::lock_guard<std::mutex> lock(m);
+    return shown.paused;
+  }, 5.0));
+  ASSERT_TRUE(control("resume"));
 }
 
 // The way a client calls at a high rate: one persistent connection (no master look-up and no

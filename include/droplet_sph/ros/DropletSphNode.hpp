@@ -2,9 +2,11 @@
 // service calls only validate and queue commands, and a wall-clock timer publishes the
 // latest snapshot, so neither ever waits for a step. No physics here.
 #pragma once
+#include <dynamic_reconfigure/server.h>
 #include <ros/ros.h>
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -12,6 +14,7 @@
 #include <thread>
 
 #include "droplet_sph/Control.h"
+#include "droplet_sph/DropletSphConfig.h"
 #include "droplet_sph/LoadScene.h"
 #include "droplet_sph/SaveSnapshot.h"
 #include "droplet_sph/SetContactAngle.h"
@@ -49,6 +52,12 @@ private:
   void onPublish(const ros::WallTimerEvent&);
   bool onSetContactAngle(SetContactAngle::Request& req, SetContactAngle::Response& res);
   bool onControl(Control::Request& req, Control::Response& res);
+  // The checks and effects of the two services above, shared with onReconfigure.
+  void applyAngle(const SetContactAngle::Request& req, SetContactAngle::Response& res);
+  void applyControl(const Control::Request& req, Control::Response& res);
+  // dynamic_reconfigure (cfg/DropletSph.cfg): level bits say which fields changed.
+  void onReconfigure(DropletSphConfig& config, uint32_t level);
+  void showInReconfigure(const std::function<void(DropletSphConfig&)>& change);
   bool onLoadScene(LoadScene::Request& req, LoadScene::Response& res);
   bool onSaveSnapshot(SaveSnapshot::Request& req, SaveSnapshot::Response& res);
 
@@ -63,6 +72,9 @@ private:
   ros::Publisher particlesPub_, anglePub_, spreadPub_, statusPub_;
   std::vector<ros::ServiceServer> services_;
   ros::WallTimer timer_;
+  boost::recursive_mutex reconfigureMutex_;
+  std::unique_ptr<dynamic_reconfigure::Server<DropletSphConfig>> reconfigure_;
+  DropletSphConfig inForce_;  // the reconfigure fields as applied (reconfigureMutex_)
 
   // Commands from the services, applied by the solver thread between steps (mutex_).
   std::mutex mutex_;
