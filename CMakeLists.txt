@@ -22,7 +22,7 @@ find_package(OpenMP REQUIRED)
 
 if(DROPLET_SPH_WITH_ROS)
   find_package(catkin QUIET COMPONENTS roscpp std_msgs sensor_msgs message_generation rostest rosbag
-                                     dynamic_reconfigure)
+                                     dynamic_reconfigure visualization_msgs tf2_ros)
   if(NOT catkin_FOUND)
     message(WARNING "catkin/roscpp not found: building the ROS-free core only")
     set(DROPLET_SPH_WITH_ROS OFF)
@@ -37,7 +37,7 @@ if(DROPLET_SPH_WITH_ROS)
   catkin_package(
     INCLUDE_DIRS include
     LIBRARIES droplet_sph_core
-    CATKIN_DEPENDS roscpp std_msgs sensor_msgs message_runtime dynamic_reconfigure)
+    CATKIN_DEPENDS roscpp std_msgs sensor_msgs message_runtime dynamic_reconfigure visualization_msgs tf2_ros)
 endif()
 
 # Executables land in the devel space's lib/droplet_sph in both modes (where catkin, rosrun

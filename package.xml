@@ -14,6 +14,8 @@
   <depend>std_msgs</depend>
   <depend>sensor_msgs</depend>
   <depend>dynamic_reconfigure</depend>
+  <depend>visualization_msgs</depend>
+  <depend>tf2_ros</depend>
   <depend>eigen</depend>
   <depend>hdf5</depend>
   <depend>yaml-cpp</depend>

@@ -10,6 +10,7 @@ PACKAGES=(
   ros-message-generation librostest-dev python3-rostest python3-roslaunch python3-rosbag librosbag-dev
   rosbash python3-sensor-msgs  # rostopic echo / hz of the PointCloud2 topic
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure  # live tuning (cfg/)
+  libvisualization-msgs-dev python3-visualization-msgs libtf2-ros-dev  # rviz markers, static TF
   # tools, plots
   hdf5-tools python3-h5py python3-matplotlib python3-numpy
 )

@@ -122,16 +122,20 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   const double fitRadius = 6.0 * dx;
   for (const ContactLine& cl : lines) {
     if (cl.s < sLo || cl.s > sHi) continue;  // a mirrored image
+    LineView view{cl.point, cl.towardGas, w.normal};
     std::vector<Vec2> near;
     for (size_t k = 0; k < nReal; ++k)
       if ((pts[k] - cl.point).norm() < fitRadius && w.height(pts[k]) > 0) near.push_back(pts[k]);
     ++d.contactLines;
-    if (near.size() < 3) continue;
-    Vec2 dir = lineDirection(near);
-    if (dir.dot(w.normal) < 0) dir = -dir;
-    const double theta = std::acos(std::clamp(dir.dot(-cl.towardGas), -1.0, 1.0)) * kDeg;
-    (cl.towardGas.dot(w.tangent) > 0 ? d.contactAngleRightDeg : d.contactAngleLeftDeg) = theta;
-    sumLocal += theta, ++nLocal;
+    if (near.size() >= 3) {
+      Vec2 dir = lineDirection(near);
+      if (dir.dot(w.normal) < 0) dir = -dir;
+      view.interface = dir;
+      view.localDeg = std::acos(std::clamp(dir.dot(-cl.towardGas), -1.0, 1.0)) * kDeg;
+      (cl.towardGas.dot(w.tangent) > 0 ? d.contactAngleRightDeg : d.contactAngleLeftDeg) = view.localDeg;
+      sumLocal += view.localDeg, ++nLocal;
+    }
+    d.lineViews.push_back(view);
   }
   if (nLocal > 0) d.contactAngleLocalDeg = sumLocal / nLocal;
 

@@ -10,7 +10,6 @@
 #include "droplet_sph/ContactAngle.h"
 #include "droplet_sph/SolverStatus.h"
 #include "droplet_sph/SpreadFactor.h"
-#include "droplet_sph/ros/RosConversions.hpp"
 
 namespace droplet_sph {
 
@@ -46,6 +45,8 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   pnh.param<std::string>("scene", scenePath, "");
   pnh.param<std::string>("scene_yaml", sceneYaml, "");
   pnh.param<std::string>("frame_id", frameId_, "droplet_sph");
+  pnh.param<std::string>("parent_frame", parentFrame_, "world");
+  pnh.param("mirror_symmetry", mirrorSymmetry_, true);
   pnh.param<std::string>("output_dir", outputDir_, "");
   pnh.param("publish_rate", publishRate_, 10.0);
   pnh.param("autostart", autostart_, true);
@@ -59,6 +60,8 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   if (!(publishRate_ > 0.0 && publishRate_ <= 1000.0))
     throw std::runtime_error("parameter ~publish_rate = " + std::to_string(publishRate_) + ": allowed range (0, 1000] Hz");
   if (frameId_.empty()) throw std::runtime_error("parameter ~frame_id is empty: give a frame name");
+  if (parentFrame_ == frameId_)
+    throw std::runtime_error("parameter ~parent_frame = '" + parentFrame_ + "' is ~frame_id itself: give another frame, or \"\" for none");
   if (scenePath.empty() == sceneYaml.empty())
     throw std::runtime_error("give exactly one of the parameters ~scene (a path) or ~scene_yaml (inline YAML)");
   scene_ = scenePath.empty() ? loadSceneText(sceneYaml) : loadSceneFile(scenePath);  // SceneError is one line
@@ -75,6 +78,15 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   anglePub_ = pnh.advertise<ContactAngle>("contact_angle", 10);
   spreadPub_ = pnh.advertise<SpreadFactor>("spread_factor", 10);
   statusPub_ = pnh.advertise<SolverStatus>("status", 10);
+  markersPub_ = pnh.advertise<visualization_msgs::MarkerArray>("markers", 2);
+  if (!parentFrame_.empty()) {  // so that rviz's fixed frame (world) has our frame: no TF warning
+    geometry_msgs::TransformStamped tf;
+    tf.header.stamp = ros::Time::now();
+    tf.header.frame_id = parentFrame_;
+    tf.child_frame_id = frameId_;
+    tf.transform.rotation.w = 1.0;
+    staticTf_.sendTransform(tf);
+  }
   services_.push_back(pnh.advertiseService("set_contact_angle", &DropletSphNode::onSetContactAngle, this));
   services_.push_back(pnh.advertiseService("control", &DropletSphNode::onControl, this));
   services_.push_back(pnh.advertiseService("load_scene", &DropletSphNode::onLoadScene, this));
@@ -244,6 +256,8 @@ void DropletSphNode::takeSnapshot(State state, const std::string& error) {
   snap_.massDrift = initialMass_ > 0 ? (diag.massLiquid + diag.massGas - initialMass_) / initialMass_ : 0.0;
   snap_.lastError = error;
   snap_.sceneText = scene_.text;
+  snap_.mirrors = mirrorSymmetry_ ? mirrorPlanes(scene_) : std::vector<MirrorPlane>{};
+  snap_.scale = std::max(scene_.width(), scene_.height());
 }
 
 // ------------------------------------------------------------------ publishing
@@ -257,7 +271,8 @@ void DropletSphNode::onPublish(const ros::WallTimerEvent&) {
   std_msgs::Header header;
   header.stamp = ros::Time::now();
   header.frame_id = frameId_;
-  particlesPub_.publish(toPointCloud2(s.frame, frameId_, header.stamp));
+  particlesPub_.publish(toPointCloud2(s.frame, frameId_, header.stamp, s.mirrors));
+  markersPub_.publish(toMarkers(s.diag, s.mirrors, s.scale, frameId_, header.stamp));
   ContactAngle angle;
   angle.header = header;
   angle.sim_time = s.diag.time;

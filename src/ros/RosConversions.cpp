@@ -2,19 +2,60 @@
 
 #include <sensor_msgs/point_cloud2_iterator.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
 namespace droplet_sph {
 
 namespace {
-const char* kFields[] = {"x", "y", "z", "vx", "vy", "pressure", "density", "phase"};
-constexpr int kNumFields = 8;
+const char* kFields[] = {"x", "y", "z", "vx", "vy", "pressure", "density", "phase", "mirror"};
+constexpr int kNumFields = 9;
+
+// The images of a point across every combination of the planes (the point itself first).
+template <class F>
+void forEachImage(const std::vector<MirrorPlane>& mirrors, F&& f) {
+  const size_t n = size_t(1) << mirrors.size();
+  for (size_t mask = 0; mask < n; ++mask) f(mask);
+}
+Vec2 imageOf(const std::vector<MirrorPlane>& mirrors, size_t mask, Vec2 p) {
+  for (size_t k = 0; k < mirrors.size(); ++k)
+    if (mask & (size_t(1) << k)) p = mirrors[k].image(p);
+  return p;
+}
+Vec2 directionOf(const std::vector<MirrorPlane>& mirrors, size_t mask, Vec2 d) {
+  for (size_t k = 0; k < mirrors.size(); ++k)
+    if (mask & (size_t(1) << k)) d = mirrors[k].imageDirection(d);
+  return d;
+}
+
+geometry_msgs::Point point(const Vec2& p) {
+  geometry_msgs::Point q;
+  q.x = p.x(), q.y = p.y(), q.z = 0.0;
+  return q;
+}
+std_msgs::ColorRGBA colour(float r, float g, float b) {
+  std_msgs::ColorRGBA c;
+  c.r = r, c.g = g, c.b = b, c.a = 1.0f;
+  return c;
+}
 }  // namespace
 
-sensor_msgs::PointCloud2 toPointCloud2(const Frame& frame, const std::string& frameId, const ros::Time& stamp) {
+std::vector<MirrorPlane> mirrorPlanes(const Scene& scene) {
+  std::vector<MirrorPlane> planes;
+  for (int side = 0; side < 4; ++side)
+    if (scene.boundary[side] == BoundaryType::Symmetry)
+      planes.push_back({side == kLeft || side == kRight, scene.sideCoordinate(side)});
+  return planes;
+}
+
+sensor_msgs::PointCloud2 toPointCloud2(const Frame& frame, const std::string& frameId, const ros::Time& stamp,
+                                       const std::vector<MirrorPlane>& mirrors) {
   sensor_msgs::PointCloud2 cloud;
   cloud.header.frame_id = frameId;
   cloud.header.stamp = stamp;
   cloud.height = 1;
-  cloud.width = static_cast<uint32_t>(frame.x.size());
+  cloud.width = static_cast<uint32_t>(frame.x.size() << mirrors.size());
   cloud.is_dense = true;
   cloud.is_bigendian = false;
   cloud.fields.resize(kNumFields);
@@ -28,16 +69,21 @@ sensor_msgs::PointCloud2 toPointCloud2(const Frame& frame, const std::string& fr
   cloud.row_step = cloud.point_step * cloud.width;
   cloud.data.resize(cloud.row_step);
   float* out = reinterpret_cast<float*>(cloud.data.data());
-  for (size_t i = 0; i < frame.x.size(); ++i, out += kNumFields) {
-    out[0] = static_cast<float>(frame.x[i]);
-    out[1] = static_cast<float>(frame.y[i]);
-    out[2] = 0.0f;
-    out[3] = static_cast<float>(frame.vx[i]);
-    out[4] = static_cast<float>(frame.vy[i]);
-    out[5] = static_cast<float>(frame.p[i]);
-    out[6] = static_cast<float>(frame.rho[i]);
-    out[7] = static_cast<float>(frame.phase[i]);
-  }
+  forEachImage(mirrors, [&](size_t mask) {
+    for (size_t i = 0; i < frame.x.size(); ++i, out += kNumFields) {
+      const Vec2 r = imageOf(mirrors, mask, {frame.x[i], frame.y[i]});
+      const Vec2 v = directionOf(mirrors, mask, {frame.vx[i], frame.vy[i]});
+      out[0] = static_cast<float>(r.x());
+      out[1] = static_cast<float>(r.y());
+      out[2] = 0.0f;
+      out[3] = static_cast<float>(v.x());
+      out[4] = static_cast<float>(v.y());
+      out[5] = static_cast<float>(frame.p[i]);
+      out[6] = static_cast<float>(frame.rho[i]);
+      out[7] = static_cast<float>(frame.phase[i]);
+      out[8] = mask == 0 ? 0.0f : 1.0f;
+    }
+  });
   return cloud;
 }
 
@@ -45,13 +91,92 @@ Frame fromPointCloud2(const sensor_msgs::PointCloud2& cloud) {
   Frame f;
   const size_t n = size_t(cloud.width) * cloud.height;
   sensor_msgs::PointCloud2ConstIterator<float> x(cloud, "x"), y(cloud, "y"), vx(cloud, "vx"), vy(cloud, "vy"),
-      p(cloud, "pressure"), rho(cloud, "density"), phase(cloud, "phase");
-  for (size_t i = 0; i < n; ++i, ++x, ++y, ++vx, ++vy, ++p, ++rho, ++phase) {
+      p(cloud, "pressure"), rho(cloud, "density"), phase(cloud, "phase"), mirror(cloud, "mirror");
+  for (size_t i = 0; i < n; ++i, ++x, ++y, ++vx, ++vy, ++p, ++rho, ++phase, ++mirror) {
+    if (*mirror != 0.0f) continue;
     f.x.push_back(*x), f.y.push_back(*y), f.vx.push_back(*vx), f.vy.push_back(*vy);
     f.p.push_back(*p), f.rho.push_back(*rho), f.phase.push_back(static_cast<int32_t>(*phase));
-    f.id.push_back(static_cast<int32_t>(i));
+    f.id.push_back(static_cast<int32_t>(f.id.size()));
   }
   return f;
+}
+
+visualization_msgs::MarkerArray toMarkers(const Diagnostics& d, const std::vector<MirrorPlane>& mirrors,
+                                          double scale, const std::string& frameId, const ros::Time& stamp) {
+  visualization_msgs::MarkerArray array;
+  visualization_msgs::Marker clear;
+  clear.header.frame_id = frameId, clear.header.stamp = stamp;
+  clear.action = visualization_msgs::Marker::DELETEALL;
+  array.markers.push_back(clear);
+  int id = 0;
+  auto marker = [&](const char* ns, int type, const std_msgs::ColorRGBA& c) -> visualization_msgs::Marker& {
+    visualization_msgs::Marker m;
+    m.header.frame_id = frameId, m.header.stamp = stamp;
+    m.ns = ns, m.id = id++, m.type = type, m.action = visualization_msgs::Marker::ADD;
+    m.pose.orientation.w = 1.0;
+    m.scale.x = m.scale.y = m.scale.z = 0.004 * scale;  // line width
+    m.color = c;
+    array.markers.push_back(m);
+    return array.markers.back();
+  };
+  auto text = [&](const char* ns, const Vec2& at, const std::string& s, const std_msgs::ColorRGBA& c) {
+    visualization_msgs::Marker& m = marker(ns, visualization_msgs::Marker::TEXT_VIEW_FACING, c);
+    m.pose.position = point(at);
+    m.scale.z = 0.035 * scale;  // text height
+    m.text = s;
+  };
+  auto arrow = [&](const char* ns, const Vec2& from, const Vec2& dir, double length, const std_msgs::ColorRGBA& c) {
+    visualization_msgs::Marker& m = marker(ns, visualization_msgs::Marker::ARROW, c);
+    m.points = {point(from), point(from + length * dir)};
+    m.scale.x = 0.004 * scale, m.scale.y = 0.012 * scale, m.scale.z = 0.02 * scale;  // shaft, head
+  };
+  if (d.lineViews.empty()) return array;
+  const Vec2 n = d.lineViews.front().wallNormal, base0 = d.lineViews.front().point;
+  auto height = [&](const Vec2& p) { return n.dot(p - base0); };
+  char buf[96];
+
+  // The fitted circle's arc above the wall: +-theta about the wall normal through its centre
+  // (whole about a symmetry plane through the centre, as a half drop's fit is).
+  if (std::isfinite(d.fitRadius)) {
+    visualization_msgs::Marker& arc = marker("fitted_circle", visualization_msgs::Marker::LINE_STRIP, colour(1, 1, 0));
+    const Vec2 t(-n.y(), n.x());  // along the wall
+    const double theta = std::acos(std::clamp(-height(d.fitCentre) / d.fitRadius, -1.0, 1.0));
+    for (int k = 0; k <= 120; ++k) {
+      const double phi = theta * (2.0 * k / 120 - 1);
+      arc.points.push_back(point(d.fitCentre + d.fitRadius * (std::cos(phi) * n + std::sin(phi) * t)));
+    }
+    std::snprintf(buf, sizeof buf, "circle fit %.1f deg", d.contactAngleFitDeg);
+    text("fitted_circle", d.fitCentre + (d.fitRadius + 0.05 * scale) * n, buf, colour(1, 1, 0));
+  }
+  // Each line and its images: wall tangent (white), interface tangent (cyan), the angles.
+  const double length = std::isfinite(d.fitRadius) ? 0.4 * d.fitRadius : 0.05 * scale;
+  std::vector<Vec2> ends;
+  forEachImage(mirrors, [&](size_t mask) {
+    for (const LineView& v : d.lineViews) {
+      const Vec2 p = imageOf(mirrors, mask, v.point);
+      ends.push_back(p);
+      arrow("wall_tangent", p, directionOf(mirrors, mask, v.towardGas), length, colour(1, 1, 1));
+      if (std::isfinite(v.interface.x()))
+        arrow("interface_tangent", p, directionOf(mirrors, mask, v.interface), length, colour(0, 1, 1));
+      std::snprintf(buf, sizeof buf, "%.1f deg (imposed %.1f)%s", v.localDeg, d.thetaDDeg, mask ? " [mirror]" : "");
+      text("angles", p + 0.06 * scale * directionOf(mirrors, mask, v.towardGas) + 0.05 * scale * n, buf,
+           colour(1, 1, 1));
+    }
+  });
+  // The base D between the outermost lines (with images), and D/D0.
+  if (ends.size() >= 2) {
+    const Vec2 t(-n.y(), n.x());
+    auto lo = ends.front(), hi = ends.front();
+    for (const Vec2& e : ends) {
+      if (t.dot(e) < t.dot(lo)) lo = e;
+      if (t.dot(e) > t.dot(hi)) hi = e;
+    }
+    visualization_msgs::Marker& base = marker("base", visualization_msgs::Marker::LINE_LIST, colour(1, 0.5, 0));
+    base.points = {point(lo), point(hi)};
+    std::snprintf(buf, sizeof buf, "D = %.4g, D/D0 = %.3f", t.dot(hi - lo), d.spreadFactor);
+    text("base", 0.5 * (lo + hi) - 0.06 * scale * n, buf, colour(1, 0.5, 0));
+  }
+  return array;
 }
 
 }  // namespace droplet_sph

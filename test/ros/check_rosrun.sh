@@ -35,7 +35,7 @@ in_env "$DEVEL/setup.bash" "timeout 30 rostopic echo -n 1 /droplet_sph_node/cont
 grep -q "theta_d_deg: 59.99" "$WORK/angle.txt" || fail "contact_angle without theta_d_deg 60: $(head -20 "$WORK/angle.txt")"
 in_env "$DEVEL/setup.bash" "timeout 30 rostopic echo -n 1 --noarr /droplet_sph_node/particles" > "$WORK/cloud.txt" 2>&1 \
   || fail "rostopic echo of the PointCloud2 failed: $(tail -3 "$WORK/cloud.txt")"
-grep -q "point_step: 32" "$WORK/cloud.txt" || fail "PointCloud2 not decoded: $(head -20 "$WORK/cloud.txt")"
+grep -q "point_step: 36" "$WORK/cloud.txt" || fail "PointCloud2 not decoded: $(head -20 "$WORK/cloud.txt")"
 in_env "$DEVEL/setup.bash" "rosnode kill /droplet_sph_node" > /dev/null
 wait $NODE || fail "the node did not shut down cleanly on rosnode kill: $(tail -3 "$WORK/devel_node.log")"
 echo "check_rosrun: devel space: rosrun started the node, contact_angle and the PointCloud2 decoded"

@@ -3,6 +3,9 @@
 
 #include "droplet_sph/ros/RosConversions.hpp"
 
+#include <algorithm>
+#include <map>
+
 using namespace droplet_sph;
 
 TEST(RosConversions, PointCloud2RoundTrip) {
@@ -14,9 +17,9 @@ TEST(RosConversions, PointCloud2RoundTrip) {
   const sensor_msgs::PointCloud2 c = toPointCloud2(f, "droplet_sph", ros::Time(12.5));
   EXPECT_EQ(c.width * c.height, 7u);
   EXPECT_EQ(c.header.frame_id, "droplet_sph");
-  ASSERT_EQ(c.fields.size(), 8u);
-  const char* names[] = {"x", "y", "z", "vx", "vy", "pressure", "density", "phase"};
-  for (int k = 0; k < 8; ++k) {
+  ASSERT_EQ(c.fields.size(), 9u);
+  const char* names[] = {"x", "y", "z", "vx", "vy", "pressure", "density", "phase", "mirror"};
+  for (int k = 0; k < 9; ++k) {
     EXPECT_EQ(c.fields[k].name, names[k]);
     EXPECT_EQ(c.fields[k].datatype, sensor_msgs::PointField::FLOAT32);
   }
@@ -29,5 +32,66 @@ TEST(RosConversions, PointCloud2RoundTrip) {
     EXPECT_FLOAT_EQ(g.p[i], f.p[i]);
     EXPECT_FLOAT_EQ(g.rho[i], f.rho[i]);
     EXPECT_EQ(g.phase[i], f.phase[i]);
+  }
+}
+
+// Symmetry planes: each particle once more per image (a quarter: three images), mirrored in
+// position and velocity and flagged mirror = 1; reading back keeps only the originals.
+TEST(RosConversions, MirrorImagesAtSymmetryPlanes) {
+  Frame f;
+  f.x = {0.1, 0.3}, f.y = {0.2, 0.05}, f.vx = {1, 2}, f.vy = {-1, 3}, f.p = {5, 6}, f.rho = {1, 1};
+  f.phase = {0, 1}, f.id = {0, 1};
+  const std::vector<MirrorPlane> quarter = {{true, 0.0}, {false, 0.0}};
+  const sensor_msgs::PointCloud2 c = toPointCloud2(f, "droplet_sph", ros::Time(1.0), quarter);
+  ASSERT_EQ(c.width * c.height, 8u);
+  const float* p = reinterpret_cast<const float*>(c.data.data());
+  const int n = c.point_step / 4;
+  // order: originals, image across x = 0, across y = 0, across both
+  EXPECT_FLOAT_EQ(p[0 * n + 8], 0.0f);
+  EXPECT_FLOAT_EQ(p[2 * n + 0], -0.1f);  // x mirrored
+  EXPECT_FLOAT_EQ(p[2 * n + 1], 0.2f);
+  EXPECT_FLOAT_EQ(p[2 * n + 3], -1.0f);  // vx mirrored
+  EXPECT_FLOAT_EQ(p[2 * n + 8], 1.0f);
+  EXPECT_FLOAT_EQ(p[6 * n + 0], -0.1f);  // both planes
+  EXPECT_FLOAT_EQ(p[6 * n + 1], -0.2f);
+  EXPECT_FLOAT_EQ(p[6 * n + 4], 1.0f);   // vy mirrored
+  EXPECT_FLOAT_EQ(p[7 * n + 7], 1.0f);   // phase kept
+  EXPECT_EQ(fromPointCloud2(c).x.size(), 2u);
+}
+
+// The markers of a half drop at 60 degrees on a bottom wall with its symmetry plane x = 0:
+// the arc ends on the wall at the lines, both the line and its image get two arrows and a
+// text, and the base spans the line and its image.
+TEST(RosConversions, MarkersShowTheFitTangentsAndBase) {
+  Diagnostics d;
+  const double theta = 60.0 * kPi / 180, R = 0.4, s = R * std::sin(theta);
+  d.fitCentre = Vec2(0.0, -R * std::cos(theta)), d.fitRadius = R, d.contactAngleFitDeg = 60.0;
+  d.thetaDDeg = 60.0, d.spreadFactor = 2 * s / 0.5;
+  LineView v;
+  v.point = Vec2(s, 0.0), v.towardGas = Vec2(1, 0), v.wallNormal = Vec2(0, 1);
+  v.interface = Vec2(-std::cos(theta), std::sin(theta)), v.localDeg = 60.0;
+  d.lineViews = {v};
+  const auto a = toMarkers(d, {{true, 0.0}}, 0.5, "droplet_sph", ros::Time(1.0));
+  ASSERT_FALSE(a.markers.empty());
+  EXPECT_EQ(a.markers[0].action, visualization_msgs::Marker::DELETEALL);
+  std::map<std::string, int> count;
+  for (const auto& m : a.markers) ++count[m.ns];
+  EXPECT_EQ(count["wall_tangent"], 2);
+  EXPECT_EQ(count["interface_tangent"], 2);
+  EXPECT_EQ(count["angles"], 2);
+  for (const auto& m : a.markers) {
+    if (m.ns == "fitted_circle" && m.type == visualization_msgs::Marker::LINE_STRIP) {
+      // from the line over the top to its image: both ends on the wall at +-s
+      EXPECT_NEAR(std::min(m.points.front().x, m.points.back().x), -s, 1e-12);
+      EXPECT_NEAR(std::max(m.points.front().x, m.points.back().x), s, 1e-12);
+      EXPECT_NEAR(m.points.front().y, 0.0, 1e-12);
+      EXPECT_NEAR(m.points.back().y, 0.0, 1e-12);
+      EXPECT_NEAR(m.points[60].y, R - R * std::cos(theta), 1e-12);  // the apex: the cap height
+    }
+    if (m.ns == "base" && m.type == visualization_msgs::Marker::LINE_LIST) {
+      EXPECT_NEAR(std::abs(m.points[0].x - m.points[1].x), 2 * s, 1e-12);  // the line to its image
+      EXPECT_NEAR(m.points[0].x + m.points[1].x, 0.0, 1e-12);
+    }
+    if (m.ns == "angles") EXPECT_NE(m.text.find("60.0 deg (imposed 60.0)"), std::string::npos) << m.text;
   }
 }

@@ -7,11 +7,14 @@
 #include <rosbag/bag.h>
 #include <rosbag/view.h>
 #include <sensor_msgs/PointCloud2.h>
+#include <tf2_ros/transform_listener.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <functional>
+#include <map>
 #include <mutex>
 
 #include "droplet_sph/ContactAngle.h"
@@ -33,7 +36,8 @@ struct Latest {
   ContactAngle angle;
   SpreadFactor spread;
   sensor_msgs::PointCloud2 cloud;
-  int statusCount = 0, cloudCount = 0;
+  visualization_msgs::MarkerArray markers;
+  int statusCount = 0, cloudCount = 0, markerCount = 0;
 };
 Latest latest;
 
@@ -110,13 +114,36 @@ TEST(Node, PublishesWellFormedTopicsAtTheConfiguredRate) {
   EXPECT_NEAR(rate, expected, 0.25 * expected);  // wall-clock timer; 25% for a loaded CI machine
   const sensor_msgs::PointCloud2 c = get(&Latest::cloud);
   const SolverStatus s = get(&Latest::status);
-  ASSERT_EQ(c.fields.size(), 8u);
+  ASSERT_EQ(c.fields.size(), 9u);
   EXPECT_EQ(c.fields[0].name, "x");
   EXPECT_EQ(c.fields[7].name, "phase");
-  EXPECT_EQ(c.point_step, 32u);
-  EXPECT_EQ(c.width * c.height, s.particles);  // one point per particle (fluid + wall)
+  EXPECT_EQ(c.fields[8].name, "mirror");
+  EXPECT_EQ(c.point_step, 36u);
+  // One point per particle (fluid + wall) and one per particle's image across the default
+  // scene's symmetry plane x = 0 (~mirror_symmetry is on by default).
+  EXPECT_EQ(c.width * c.height, 2 * s.particles);
   EXPECT_GT(s.fluid_particles, 1000u);
   EXPECT_EQ(c.header.frame_id, "droplet_sph");
+}
+
+// What rviz needs: markers explaining the angle (circle, tangents, text, base) and a
+// transform from the fixed frame `world` to the node's frame.
+TEST(Node, MarkersAndTransformForRviz) {
+  ASSERT_TRUE(waitFor([] {
+    const auto a = get(&Latest::markers);
+    return std::any_of(a.markers.begin(), a.markers.end(), [](const auto& m) { return m.ns == "base"; });
+  }, 30.0)) << "no base marker (the drop touches the wall from the start)";
+  const visualization_msgs::MarkerArray a = get(&Latest::markers);
+  std::map<std::string, int> count;
+  for (const auto& m : a.markers) ++count[m.ns];
+  EXPECT_EQ(a.markers.front().action, visualization_msgs::Marker::DELETEALL);
+  EXPECT_EQ(count["fitted_circle"], 2);  // the arc and its label
+  EXPECT_EQ(count["wall_tangent"], 2);   // the half drop's line and its mirror image
+  EXPECT_EQ(count["angles"], 2);
+  EXPECT_EQ(a.markers.back().header.frame_id, "droplet_sph");
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  EXPECT_TRUE(buffer.canTransform("world", "droplet_sph", ros::Time(0), ros::Duration(5.0)));
 }
 
 TEST(Node, PauseStepAndReset) {
@@ -385,6 +412,12 @@ int main(int argc, char** argv) {
   auto s2 = nh.subscribe<ContactAngle>("/droplet_sph/contact_angle", 10, onAngle);
   auto s3 = nh.subscribe<sensor_msgs::PointCloud2>("/droplet_sph/particles", 2, onCloud);
   auto s4 = nh.subscribe<SpreadFactor>("/droplet_sph/spread_factor", 10, onSpread);
+  const boost::function<void(const visualization_msgs::MarkerArray::ConstPtr&)> onMarkers =
+      [](const visualization_msgs::MarkerArray::ConstPtr& m) {
+        std::lock_guard<std::mutex> lock(latest.m);
+        latest.markers = *m, ++latest.markerCount;
+      };
+  auto s5 = nh.subscribe<visualization_msgs::MarkerArray>("/droplet_sph/markers", 2, onMarkers);
   ros::service::waitForService("/droplet_sph/control", 30000);
   const int rc = RUN_ALL_TESTS();
   ros::shutdown();

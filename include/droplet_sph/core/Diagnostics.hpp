@@ -8,6 +8,15 @@
 
 namespace droplet_sph {
 
+// A contact line of the wetted wall as a viewer draws it (the node's rviz markers).
+struct LineView {
+  Vec2 point = Vec2::Zero();             // the triple point, on the wall surface
+  Vec2 towardGas = Vec2::UnitX();        // wall tangent from the liquid toward the gas
+  Vec2 wallNormal = Vec2::UnitY();       // into the fluid
+  Vec2 interface = Vec2::Constant(NAN);  // unit direction of the fitted interface, into the fluid (NaN: no fit)
+  double localDeg = NAN;                 // its angle inside the liquid, method (b)
+};
+
 struct Diagnostics {
   double time = 0.0;
   long step = 0;
@@ -57,6 +66,7 @@ struct Diagnostics {
   Vec2 fitCentre = Vec2::Constant(NAN);
   double fitRadius = NAN;
   double maxNormalDeviationDeg = NAN;  // computed vs exact (fitted circle) normals, above the band
+  std::vector<LineView> lineViews;    // the wetted wall's lines inside the domain
   std::vector<double> wallShear;     // du/dn of the first fluid layer, binned from the drop
                                      // centre (0) to the domain side (1), outward positive
 };

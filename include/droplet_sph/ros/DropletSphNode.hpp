@@ -4,6 +4,7 @@
 #pragma once
 #include <dynamic_reconfigure/server.h>
 #include <ros/ros.h>
+#include <tf2_ros/static_transform_broadcaster.h>
 
 #include <atomic>
 #include <functional>
@@ -23,6 +24,7 @@
 #include "droplet_sph/core/Recorder.hpp"
 #include "droplet_sph/core/Scene.hpp"
 #include "droplet_sph/core/Solver.hpp"
+#include "droplet_sph/ros/RosConversions.hpp"
 
 namespace droplet_sph {
 
@@ -45,6 +47,8 @@ private:
     size_t fluid = 0;
     std::string lastError;
     std::string sceneText;
+    std::vector<MirrorPlane> mirrors;  // the scene's symmetry planes (~mirror_symmetry)
+    double scale = 1.0;                // the domain's larger side, for marker sizes
   };
 
   void solverLoop();
@@ -63,13 +67,16 @@ private:
 
   // parameters
   std::string frameId_ = "droplet_sph";
+  std::string parentFrame_ = "world";  // a static identity transform parent -> frameId_ ("" none)
+  bool mirrorSymmetry_ = true;
   std::string outputDir_;
   double publishRate_ = 10.0;
   double checkpointEvery_ = 0.0;  // sim time between checkpoints (0: none)
   Schedule checkpoints_;
   bool autostart_ = true, exitAtEnd_ = false;
 
-  ros::Publisher particlesPub_, anglePub_, spreadPub_, statusPub_;
+  ros::Publisher particlesPub_, anglePub_, spreadPub_, statusPub_, markersPub_;
+  tf2_ros::StaticTransformBroadcaster staticTf_;
   std::vector<ros::ServiceServer> services_;
   ros::WallTimer timer_;
   boost::recursive_mutex reconfigureMutex_;

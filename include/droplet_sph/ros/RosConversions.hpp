@@ -1,17 +1,38 @@
 // The one place where core types become ROS messages (and back, for tests).
 #pragma once
 #include <sensor_msgs/PointCloud2.h>
+#include <visualization_msgs/MarkerArray.h>
 
 #include <string>
+#include <vector>
 
+#include "droplet_sph/core/Diagnostics.hpp"
 #include "droplet_sph/core/H5Output.hpp"
 
 namespace droplet_sph {
 
-// PointCloud2 with float32 fields x y z(=0) vx vy pressure density phase, one point per
-// particle of the frame, in `frameId`.
-sensor_msgs::PointCloud2 toPointCloud2(const Frame& frame, const std::string& frameId, const ros::Time& stamp);
-// Back to a frame (float32 precision; id and time are not carried).
+// A symmetry plane of the scene, x = at (vertical) or y = at: what is drawn is mirrored there.
+struct MirrorPlane {
+  bool vertical = true;
+  double at = 0.0;
+  Vec2 image(const Vec2& p) const { return vertical ? Vec2(2 * at - p.x(), p.y()) : Vec2(p.x(), 2 * at - p.y()); }
+  Vec2 imageDirection(const Vec2& d) const { return vertical ? Vec2(-d.x(), d.y()) : Vec2(d.x(), -d.y()); }
+};
+std::vector<MirrorPlane> mirrorPlanes(const Scene& scene);
+
+// PointCloud2 with float32 fields x y z(=0) vx vy pressure density phase mirror, one point
+// per particle of the frame (mirror 0) and one per particle and image across the given
+// planes (mirror 1: for two planes the three images of a quarter), in `frameId`.
+sensor_msgs::PointCloud2 toPointCloud2(const Frame& frame, const std::string& frameId, const ros::Time& stamp,
+                                       const std::vector<MirrorPlane>& mirrors = {});
+// Back to a frame (float32 precision; id and time are not carried; mirror images left out).
 Frame fromPointCloud2(const sensor_msgs::PointCloud2& cloud);
+
+// What the contact-angle numbers mean, for rviz: the fitted circle, at each contact line the
+// wall tangent and the interface tangent with the measured and imposed angles as text, and
+// the base D (mirror images drawn too). `scale` is a length of the scene (line widths,
+// arrow and text sizes follow it). The first marker clears the previous set.
+visualization_msgs::MarkerArray toMarkers(const Diagnostics& d, const std::vector<MirrorPlane>& mirrors,
+                                          double scale, const std::string& frameId, const ros::Time& stamp);
 
 }  // namespace droplet_sph
