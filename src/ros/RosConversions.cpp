@@ -122,13 +122,13 @@ visualization_msgs::MarkerArray toMarkers(const Diagnostics& d, const std::vecto
   auto text = [&](const char* ns, const Vec2& at, const std::string& s, const std_msgs::ColorRGBA& c) {
     visualization_msgs::Marker& m = marker(ns, visualization_msgs::Marker::TEXT_VIEW_FACING, c);
     m.pose.position = point(at);
-    m.scale.z = 0.035 * scale;  // text height
+    m.scale.z = 0.045 * scale;  // text height
     m.text = s;
   };
   auto arrow = [&](const char* ns, const Vec2& from, const Vec2& dir, double length, const std_msgs::ColorRGBA& c) {
     visualization_msgs::Marker& m = marker(ns, visualization_msgs::Marker::ARROW, c);
     m.points = {point(from), point(from + length * dir)};
-    m.scale.x = 0.004 * scale, m.scale.y = 0.012 * scale, m.scale.z = 0.02 * scale;  // shaft, head
+    m.scale.x = 0.008 * scale, m.scale.y = 0.02 * scale, m.scale.z = 0.03 * scale;  // shaft, head
   };
   if (d.lineViews.empty()) return array;
   const Vec2 n = d.lineViews.front().wallNormal, base0 = d.lineViews.front().point;
@@ -149,7 +149,7 @@ visualization_msgs::MarkerArray toMarkers(const Diagnostics& d, const std::vecto
     text("fitted_circle", d.fitCentre + (d.fitRadius + 0.05 * scale) * n, buf, colour(1, 1, 0));
   }
   // Each line and its images: wall tangent (white), interface tangent (cyan), the angles.
-  const double length = std::isfinite(d.fitRadius) ? 0.4 * d.fitRadius : 0.05 * scale;
+  const double length = std::isfinite(d.fitRadius) ? 0.6 * d.fitRadius : 0.1 * scale;
   std::vector<Vec2> ends;
   forEachImage(mirrors, [&](size_t mask) {
     for (const LineView& v : d.lineViews) {
@@ -159,7 +159,7 @@ visualization_msgs::MarkerArray toMarkers(const Diagnostics& d, const std::vecto
       if (std::isfinite(v.interface.x()))
         arrow("interface_tangent", p, directionOf(mirrors, mask, v.interface), length, colour(0, 1, 1));
       std::snprintf(buf, sizeof buf, "%.1f deg (imposed %.1f)%s", v.localDeg, d.thetaDDeg, mask ? " [mirror]" : "");
-      text("angles", p + 0.06 * scale * directionOf(mirrors, mask, v.towardGas) + 0.05 * scale * n, buf,
+      text("angles", p - 0.1 * scale * directionOf(mirrors, mask, v.towardGas) + 0.16 * scale * n, buf,
            colour(1, 1, 1));
     }
   });
@@ -174,7 +174,7 @@ visualization_msgs::MarkerArray toMarkers(const Diagnostics& d, const std::vecto
     visualization_msgs::Marker& base = marker("base", visualization_msgs::Marker::LINE_LIST, colour(1, 0.5, 0));
     base.points = {point(lo), point(hi)};
     std::snprintf(buf, sizeof buf, "D = %.4g, D/D0 = %.3f", t.dot(hi - lo), d.spreadFactor);
-    text("base", 0.5 * (lo + hi) - 0.06 * scale * n, buf, colour(1, 0.5, 0));
+    text("base", 0.5 * (lo + hi) + 0.05 * scale * n, buf, colour(1, 0.5, 0));
   }
   return array;
 }

@@ -56,3 +56,12 @@ grep -q "finished at t = $END" "$WORK/install_roslaunch.log" || fail "installed 
 grep -q "$PREFIX/lib/droplet_sph/droplet_sph_node" <(in_env "$INST" "rosrun --prefix 'echo' droplet_sph droplet_sph_node" 2>&1) \
   || fail "rosrun in the install space does not resolve to the installed binary"
 echo "check_rosrun: install space: rospack, rosrun and roslaunch use $PREFIX"
+
+# 3. With the install space present, the devel space still resolves to its own files (no
+#    "multiple files named" from roslaunch, no choice prompt from rosrun).
+in_env "$DEVEL/setup.bash" "roslaunch --files droplet_sph droplet_sph.launch" > "$WORK/devel_files.txt" 2>&1 \
+  || fail "roslaunch from the devel space with an install space present: $(tail -3 "$WORK/devel_files.txt")"
+grep -q "^$SRC/launch/droplet_sph.launch" "$WORK/devel_files.txt" || fail "devel roslaunch resolved to: $(cat "$WORK/devel_files.txt")"
+grep -q "$DEVEL/lib/droplet_sph/droplet_sph_node" <(in_env "$DEVEL/setup.bash" "rosrun --prefix 'echo' droplet_sph droplet_sph_node" 2>&1 < /dev/null) \
+  || fail "rosrun from the devel space does not resolve to the devel binary alone"
+echo "check_rosrun: devel space unaffected by the install space"
