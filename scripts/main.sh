@@ -2,7 +2,7 @@
 # The main job: install what is needed, build, and run the ROS node on the default scene
 # to its end under roslaunch (its own master), recording a bag of all node topics and the
 # HDF5 output; then print the final contact angle and spread factor against the exact cap.
-# Output: out/default/ (run.bag, run.h5, run.xdmf, summary.json).
+# Output: out/default/ (run.bag, run.png (scripts/plot_bag.py), run.h5, run.xdmf, summary.json).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
@@ -12,7 +12,9 @@ rm -rf "$OUT" && mkdir -p "$OUT"
 source scripts/ros_env.sh
 roslaunch -p "$PORT" droplet_sph droplet_sph.launch exit_at_end:=true \
   record:="$OUT/run.bag" output_dir:="$OUT" "$@"
+/usr/bin/python3 scripts/plot_bag.py "$OUT/run.bag" "$OUT/run.png"
 echo "main: outputs in $OUT: $(cd "$OUT" && ls | tr '\n' ' ')"
+echo "main: plot of the recording: $OUT/run.png"
 /usr/bin/python3 - "$OUT/summary.json" <<'PY'
 import json, sys
 s = json.load(open(sys.argv[1]))

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # rosrun and roslaunch as a user types them, under a real master (issue 15 item 1):
 #  1. from the devel space: rosrun droplet_sph droplet_sph_node, its topics decoded by
-#     rostopic (the PointCloud2 too: python3-sensor-msgs);
+#     rostopic (the PointCloud2 too: python3-sensor-msgs), a rosbag of it drawn by
+#     scripts/plot_bag.py;
 #  2. from the install space `cmake --install BUILD_DIR` makes (at the configured
 #     CMAKE_INSTALL_PREFIX: catkin writes its setup files there), in a clean environment:
 #     rospack finds the installed package, rosrun and roslaunch start the installed node.
@@ -36,6 +37,14 @@ grep -q "theta_d_deg: 59.99" "$WORK/angle.txt" || fail "contact_angle without th
 in_env "$DEVEL/setup.bash" "timeout 30 rostopic echo -n 1 --noarr /droplet_sph_node/particles" > "$WORK/cloud.txt" 2>&1 \
   || fail "rostopic echo of the PointCloud2 failed: $(tail -3 "$WORK/cloud.txt")"
 grep -q "point_step: 36" "$WORK/cloud.txt" || fail "PointCloud2 not decoded: $(head -20 "$WORK/cloud.txt")"
+# A recording of the running node, drawn by scripts/plot_bag.py (issue 15 item 4).
+in_env "$DEVEL/setup.bash" "rosbag record --duration=3 -O $WORK/run.bag /droplet_sph_node/contact_angle /droplet_sph_node/spread_factor /droplet_sph_node/status" \
+  > "$WORK/record.log" 2>&1 || fail "rosbag record failed: $(tail -3 "$WORK/record.log")"
+/usr/bin/python3 "$SRC/scripts/plot_bag.py" "$WORK/run.bag" "$WORK/run.png" > "$WORK/plot.txt" 2>&1 \
+  || fail "plot_bag failed: $(tail -3 "$WORK/plot.txt")"
+grep -q "plot_bag: $WORK/run.png (/droplet_sph_node): [1-9][0-9]* contact_angle" "$WORK/plot.txt" \
+  || fail "plot_bag summary: $(cat "$WORK/plot.txt")"
+[[ $(stat -c %s "$WORK/run.png") -gt 20000 ]] || fail "plot_bag wrote no real figure: $(ls -l "$WORK/run.png")"
 in_env "$DEVEL/setup.bash" "rosnode kill /droplet_sph_node" > /dev/null
 wait $NODE || fail "the node did not shut down cleanly on rosnode kill: $(tail -3 "$WORK/devel_node.log")"
 echo "check_rosrun: devel space: rosrun started the node, contact_angle and the PointCloud2 decoded"
