@@ -114,7 +114,12 @@ if(DROPLET_SPH_BUILD_TESTS)
     target_link_libraries(ros_node_test droplet_sph_ros ${catkin_LIBRARIES} GTest::gtest)
     add_dependencies(ros_node_test droplet_sph_node)
     target_compile_definitions(ros_node_test PRIVATE DROPLET_SPH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-    add_custom_target(ros_tests_all ALL DEPENDS ros_node_test)
+    # Two nodes with different scenes under one master, in their own namespaces.
+    add_rostest_gtest(ros_two_nodes_test test/ros/two_nodes.test test/ros/test_two_nodes.cpp)
+    target_link_libraries(ros_two_nodes_test ${catkin_LIBRARIES} GTest::gtest)
+    add_dependencies(ros_two_nodes_test droplet_sph_node droplet_sph_generate_messages_cpp)
+    target_include_directories(ros_two_nodes_test PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
+    add_custom_target(ros_tests_all ALL DEPENDS ros_node_test ros_two_nodes_test)
     # rosrun from the devel space, rosrun and roslaunch from the install space (issue 15).
     add_test(NAME ros.rosrun_from_devel_and_install_space
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/check_rosrun.sh ${CMAKE_CURRENT_SOURCE_DIR}
