@@ -4,6 +4,9 @@
 # given), one thread per run, JOBS runs at a time. Prints final angle, D/D0 and wall shear
 # against dx, and bench/convergence.png. About 2, 8, 15 and 35 minutes per run on this
 # machine's cores (one core each).
+# SET="key=value ..." adds scene overrides (its own folder); BACKGROUND=scaled sets both
+# phases' background pressure to max(100, 1.5 alpha / h) at each resolution (alpha = 1,
+# h = dx; see bench/RESULTS.md, the oscillating rod).
 #   bash bench/convergence.sh [JOBS] [N ...]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -11,12 +14,23 @@ JOBS=${1:-$(nproc)}
 shift || true
 NS=("$@")
 (( ${#NS[@]} )) || NS=(45 65 85 105)
-RUN=devel/lib/droplet_sph/droplet_sph_run
-[[ -x $RUN ]] || bash scripts/build.sh
-OUT=bench/out/convergence
+TAG="${SET:-}${BACKGROUND:+ bg$BACKGROUND}"
+OUT=bench/out/convergence${TAG:+_${TAG//[^A-Za-z0-9]/_}}
 mkdir -p "$OUT"
-printf '%s\n' "${NS[@]}" | xargs -P "$JOBS" -I{} bash -c \
-  "$RUN config/scenes/relax60.yaml --out $OUT/n{} --threads 1 --set resolution.dx=0.5/{} --set output.frame_interval=1.0 > $OUT/n{}.log 2>&1 || echo 'FAILED: n{}'"
+BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
+run_n() {
+  local n=$1 sets=(--set resolution.dx=0.5/$1 --set output.frame_interval=1.0)
+  for kv in ${SET:-}; do sets+=(--set "$kv"); done
+  if [[ ${BACKGROUND:-} == scaled ]]; then
+    local pb
+    pb=$(/usr/bin/python3 -c "print(max(100.0, 1.5 * 1.0 / (0.5 / $n)))")
+    sets+=(--set phases.liquid.background=$pb --set phases.gas.background=$pb)
+  fi
+  LD_LIBRARY_PATH=$BIN "$BIN/droplet_sph_run" config/scenes/relax60.yaml --out "$OUT/n$n" --threads 1 "${sets[@]}" \
+    > "$OUT/n$n.log" 2>&1 || echo "FAILED: n$n"
+}
+export -f run_n; export OUT BIN SET BACKGROUND
+printf '%s\n' "${NS[@]}" | xargs -P "$JOBS" -I{} bash -c 'run_n {}' 
 /usr/bin/python3 bench/convergence_plots.py "$OUT" "${NS[@]}"
 /usr/bin/python3 - "$OUT" "${NS[@]}" <<'PY'
 import json, os, sys

@@ -39,4 +39,6 @@ a3.set(xlabel="distance from the drop centre (0) to the side (1)", ylabel="du/dy
 for a in (a1, a2, a3):
     a.legend(fontsize=8)
 fig.tight_layout()
-fig.savefig(os.path.join(os.path.dirname(os.path.abspath(__file__)), "convergence.png"), dpi=100)
+# bench/convergence.png for the plain study, bench/convergence_<variant>.png for a variant folder.
+variant = os.path.basename(os.path.normpath(out))[len("convergence"):]
+fig.savefig(os.path.join(os.path.dirname(os.path.abspath(__file__)), "convergence%s.png" % variant), dpi=100)

@@ -533,4 +533,18 @@ Scene loadSceneFile(const std::string& path, const Overrides& overrides) {
   return loadSceneText(ss.str(), overrides);
 }
 
+std::string backgroundNote(const Scene& scene) {
+  if (!scene.surfaceTension.on) return "";
+  const double scale = scene.surfaceTension.alpha / scene.h();
+  for (int ph : {kLiquid, kGas}) {
+    const PhaseProps& p = scene.phases[ph];
+    if (!p.present || p.background >= scale) continue;
+    return "phases." + std::string(phaseName(ph)) + ".background = " + num(p.background) +
+           " is below the surface-stress scale alpha / h = " + num(scale) +
+           ": the interface opens at this resolution (spurious currents, a weaker Laplace jump); use at least " +
+           num(1.5 * scale) + " (1.5 alpha / h)";
+  }
+  return "";
+}
+
 }  // namespace droplet_sph

@@ -102,8 +102,8 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   ROS_INFO("droplet_sph_node: scene '%s', %zu fluid + %zu wall particles, publishing at %.1f Hz in frame '%s'",
            scene_.name.c_str(), solver_->particles().nFluid, solver_->particles().nWall, publishRate_,
            frameId_.c_str());
-  const std::string note = angleRangeNote(scene_.wetting);
-  if (!note.empty()) ROS_WARN("droplet_sph_node: %s", note.c_str());
+  for (const std::string& note : {angleRangeNote(scene_.wetting), backgroundNote(scene_)})
+    if (!note.empty()) ROS_WARN("droplet_sph_node: %s", note.c_str());
 }
 
 DropletSphNode::~DropletSphNode() {
@@ -473,8 +473,8 @@ bool DropletSphNode::onLoadScene(LoadScene::Request& req, LoadScene::Response& r
     Solver probe(*scene);  // a scene that cannot even start is refused here
     std::unique_lock<std::mutex> lock(mutex_);
     res.message = "loaded scene '" + scene->name + "' (" + std::to_string(probe.particles().nFluid) + " fluid particles)";
-    const std::string note = angleRangeNote(scene->wetting);
-    if (!note.empty()) {
+    for (const std::string& note : {angleRangeNote(scene->wetting), backgroundNote(*scene)}) {
+      if (note.empty()) continue;
       res.message += "; note: " + note;
       ROS_WARN("droplet_sph_node: scene '%s': %s", scene->name.c_str(), note.c_str());
     }

@@ -152,3 +152,17 @@ TEST(Scene, MissingFileIsAClearError) {
 }
 
 }  // namespace
+
+// The background-pressure note: the rod at 0.5/30 (alpha / h = 60 < 100) has none; at 0.5/120
+// (alpha / h = 240 > 100) it names the key, the value and what to use (1.5 alpha / h = 360).
+TEST(Scene, BackgroundBelowTheSurfaceStressIsNoted) {
+  const std::string rod = test::sourcePath("config/scenes/rod.yaml");
+  EXPECT_EQ(backgroundNote(loadSceneFile(rod)), "");
+  const std::string note = backgroundNote(loadSceneFile(rod, {{"resolution.dx", "0.5/120"}}));
+  EXPECT_NE(note.find("phases.liquid.background = 100 is below the surface-stress scale alpha / h = 240"),
+            std::string::npos) << note;
+  EXPECT_NE(note.find("use at least 360"), std::string::npos) << note;
+  EXPECT_EQ(backgroundNote(loadSceneFile(rod, {{"resolution.dx", "0.5/120"},
+                                               {"phases.liquid.background", "360"},
+                                               {"phases.gas.background", "360"}})), "");
+}
