@@ -31,7 +31,8 @@ endif()
 
 if(DROPLET_SPH_WITH_ROS)
   add_message_files(DIRECTORY msg FILES ContactAngle.msg SpreadFactor.msg SolverStatus.msg)
-  add_service_files(DIRECTORY srv FILES SetContactAngle.srv Control.srv LoadScene.srv SaveSnapshot.srv)
+  add_service_files(DIRECTORY srv FILES SetContactAngle.srv Control.srv LoadScene.srv SaveSnapshot.srv
+                    LoadCheckpoint.srv)
   generate_messages(DEPENDENCIES std_msgs)
   generate_dynamic_reconfigure_options(cfg/DropletSph.cfg)  # live tuning (the node's DropletSphConfig)
   catkin_package(

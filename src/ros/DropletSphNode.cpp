@@ -91,6 +91,7 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   services_.push_back(pnh.advertiseService("control", &DropletSphNode::onControl, this));
   services_.push_back(pnh.advertiseService("load_scene", &DropletSphNode::onLoadScene, this));
   services_.push_back(pnh.advertiseService("save_snapshot", &DropletSphNode::onSaveSnapshot, this));
+  services_.push_back(pnh.advertiseService("load_checkpoint", &DropletSphNode::onLoadCheckpoint, this));
   timer_ = nh.createWallTimer(ros::WallDuration(1.0 / publishRate_), &DropletSphNode::onPublish, this);
   // Live tuning: the fields start from the scene's wetting law and the parameters.
   showWetting(scene_.wetting, inForce_);
@@ -139,8 +140,9 @@ void DropletSphNode::solverLoop() {
             recorder_->writeSummary(*solver_, "reset", "");
           }
           solver_ = std::make_unique<Solver>(scene_);
+          if (pendingState_) solver_->restore(*pendingState_), pendingState_.reset();
           initialMass_ = totalMass(*solver_);
-          checkpoints_.skipPast(0.0);
+          checkpoints_.skipPast(solver_->time());
           if (recorder_) {
             recorder_.reset();  // if the next folder cannot be opened, recording stops (last_error)
             recorder_ = std::make_unique<Recorder>(outputDir_ + "/reset_" + std::to_string(++resets_), scene_);
@@ -480,11 +482,34 @@ bool DropletSphNode::onLoadScene(LoadScene::Request& req, LoadScene::Response& r
     }
     const WettingProps wetting = scene->wetting;
     pendingScene_ = std::move(scene);
+    pendingState_.reset();  // a fresh start, not an earlier request's checkpoint
     res.success = true;
     lock.unlock();
     showInReconfigure([&](DropletSphConfig& c) { showWetting(wetting, c); });
   } catch (const std::exception& e) {
     res.message = e.what();
+  }
+  return true;
+}
+
+bool DropletSphNode::onLoadCheckpoint(LoadCheckpoint::Request& req, LoadCheckpoint::Response& res) {
+  res.success = false;
+  try {
+    Checkpoint c = readCheckpoint(req.path);
+    Solver probe(c.scene);
+    probe.restore(c.state);  // a state that does not fit its scene is refused here
+    auto scene = std::make_unique<Scene>(std::move(c.scene));
+    std::unique_lock<std::mutex> lock(mutex_);
+    res.message = "continuing scene '" + scene->name + "' from " + req.path + " at t = " +
+                  std::to_string(probe.time()) + ", step " + std::to_string(probe.stepCount());
+    const WettingProps wetting = scene->wetting;
+    pendingScene_ = std::move(scene);
+    pendingState_ = std::move(c.state);
+    res.success = true;
+    lock.unlock();
+    showInReconfigure([&](DropletSphConfig& cfg) { showWetting(wetting, cfg); });
+  } catch (const std::exception& e) {
+    res.message = req.path + ": " + e.what();
   }
   return true;
 }

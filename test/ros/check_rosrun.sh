@@ -45,6 +45,47 @@ in_env "$DEVEL/setup.bash" "rosbag record --duration=3 -O $WORK/run.bag /droplet
 grep -q "plot_bag: $WORK/run.png (/droplet_sph_node): [1-9][0-9]* contact_angle" "$WORK/plot.txt" \
   || fail "plot_bag summary: $(cat "$WORK/plot.txt")"
 [[ $(stat -c %s "$WORK/run.png") -gt 20000 ]] || fail "plot_bag wrote no real figure: $(ls -l "$WORK/run.png")"
+# ~load_checkpoint continues a CLI checkpoint bit-identically (issue 15 item 7): the CLI runs
+# 50 steps of the default scene (fixed dt), checkpointing every 20; the node, paused, loads
+# the step-40 checkpoint, takes 10 steps and saves a snapshot, which must equal the CLI's
+# step-50 frame to the last bit.
+RUN=$DEVEL/lib/droplet_sph/droplet_sph_run
+"$RUN" "$SRC/config/scenes/default.yaml" --out "$WORK/cli" --end-time 0.0035 --checkpoint-every 0.0014 \
+  --set output.frame_interval=0.0007 --threads 1 > "$WORK/cli.log" 2>&1 || fail "CLI run failed: $(tail -3 "$WORK/cli.log")"
+call() { in_env "$DEVEL/setup.bash" "rosservice call /droplet_sph_node/$1 \"$2\""; }
+call control "{command: pause}" > /dev/null
+reply=$(call load_checkpoint "{path: '$WORK/cli/checkpoint.h5'}")
+grep -q "success: True" <<< "$reply" || fail "load_checkpoint refused: $reply"
+grep -q "step 40" <<< "$reply" || fail "load_checkpoint did not start at step 40: $reply"
+bad=$(call load_checkpoint "{path: '$WORK/none.h5'}")
+grep -q "success: False" <<< "$bad" || fail "a missing checkpoint was accepted: $bad"
+for _ in $(seq 100); do  # the load is applied by the solver thread
+  in_env "$DEVEL/setup.bash" "rostopic echo -n 1 /droplet_sph_node/status/step" 2>/dev/null | grep -q "^40$" && break
+  sleep 0.1
+done
+call control "{command: step, steps: 10}" > /dev/null
+for _ in $(seq 100); do
+  in_env "$DEVEL/setup.bash" "rostopic echo -n 1 /droplet_sph_node/status/step" 2>/dev/null | grep -q "^50$" && break
+  sleep 0.1
+done
+call save_snapshot "{path: '$WORK/snapshot.h5'}" | grep -q "success: True" || fail "save_snapshot failed"
+/usr/bin/python3 - "$WORK/cli/run.h5" "$WORK/snapshot.h5" <<'PY' || fail "the node's continued run differs from the CLI's"
+import sys
+import h5py
+import numpy as np
+a, b = h5py.File(sys.argv[1], "r"), h5py.File(sys.argv[2], "r")
+fa = a["frames"][max(a["frames"].keys(), key=int)]
+fb = b["frames"]["0"]
+ok = fa.attrs["time"] == fb.attrs["time"]
+print("check_rosrun: CLI step 50 at t = %r, node at t = %r" % (fa.attrs["time"], fb.attrs["time"]))
+for name in ("x", "y", "vx", "vy", "p", "rho", "phase", "id"):
+    same = np.array_equal(fa[name][:], fb[name][:])
+    ok = ok and same
+    if not same:
+        print("  %s differs: max |diff| %g" % (name, np.max(np.abs(fa[name][:] - fb[name][:]))))
+sys.exit(0 if ok else 1)
+PY
+echo "check_rosrun: ~load_checkpoint continued the CLI's checkpoint bit-identically"
 in_env "$DEVEL/setup.bash" "rosnode kill /droplet_sph_node" > /dev/null
 wait $NODE || fail "the node did not shut down cleanly on rosnode kill: $(tail -3 "$WORK/devel_node.log")"
 echo "check_rosrun: devel space: rosrun started the node, contact_angle and the PointCloud2 decoded"

@@ -16,6 +16,7 @@
 
 #include "droplet_sph/Control.h"
 #include "droplet_sph/DropletSphConfig.h"
+#include "droplet_sph/LoadCheckpoint.h"
 #include "droplet_sph/LoadScene.h"
 #include "droplet_sph/SaveSnapshot.h"
 #include "droplet_sph/SetContactAngle.h"
@@ -63,6 +64,7 @@ private:
   void onReconfigure(DropletSphConfig& config, uint32_t level);
   void showInReconfigure(const std::function<void(DropletSphConfig&)>& change);
   bool onLoadScene(LoadScene::Request& req, LoadScene::Response& res);
+  bool onLoadCheckpoint(LoadCheckpoint::Request& req, LoadCheckpoint::Response& res);
   bool onSaveSnapshot(SaveSnapshot::Request& req, SaveSnapshot::Response& res);
 
   // parameters
@@ -95,6 +97,7 @@ private:
   };
   std::optional<AngleChange> pendingAngle_;
   std::unique_ptr<Scene> pendingScene_;
+  std::optional<SolverState> pendingState_;  // with pendingScene_: a checkpoint to continue
   std::string lastError_;
 
   // Owned by the solver thread.
