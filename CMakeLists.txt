@@ -121,11 +121,13 @@ if(DROPLET_SPH_BUILD_TESTS)
     add_dependencies(ros_two_nodes_test droplet_sph_node droplet_sph_generate_messages_cpp)
     target_include_directories(ros_two_nodes_test PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
     add_custom_target(ros_tests_all ALL DEPENDS ros_node_test ros_two_nodes_test)
-    # rosrun from the devel space, rosrun and roslaunch from the install space (issue 15).
-    add_test(NAME ros.rosrun_from_devel_and_install_space
+    # The node from the shell (issue 15): rosrun from the devel space, rostopic, plot_bag,
+    # rosbag reindex, ~load_checkpoint, a master restart; rosrun and roslaunch from the
+    # install space.
+    add_test(NAME ros.rosrun_bags_checkpoint_master_restart_install_space
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/check_rosrun.sh ${CMAKE_CURRENT_SOURCE_DIR}
               ${CMAKE_BINARY_DIR} ${CATKIN_DEVEL_PREFIX} ${CMAKE_BINARY_DIR}/check_rosrun)
-    set_tests_properties(ros.rosrun_from_devel_and_install_space PROPERTIES TIMEOUT 600)
+    set_tests_properties(ros.rosrun_bags_checkpoint_master_restart_install_space PROPERTIES TIMEOUT 600)
   endif()
   add_test(NAME unit.cli_blowup_exits_3_and_keeps_output
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/check_blowup.sh $<TARGET_FILE:droplet_sph_run>

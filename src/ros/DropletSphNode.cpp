@@ -74,31 +74,12 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   state_ = autostart_ ? State::Running : State::Idle;
   takeSnapshot(state_, "");
 
-  particlesPub_ = pnh.advertise<sensor_msgs::PointCloud2>("particles", 2);
-  anglePub_ = pnh.advertise<ContactAngle>("contact_angle", 10);
-  spreadPub_ = pnh.advertise<SpreadFactor>("spread_factor", 10);
-  statusPub_ = pnh.advertise<SolverStatus>("status", 10);
-  markersPub_ = pnh.advertise<visualization_msgs::MarkerArray>("markers", 2);
-  if (!parentFrame_.empty()) {  // so that rviz's fixed frame (world) has our frame: no TF warning
-    geometry_msgs::TransformStamped tf;
-    tf.header.stamp = ros::Time::now();
-    tf.header.frame_id = parentFrame_;
-    tf.child_frame_id = frameId_;
-    tf.transform.rotation.w = 1.0;
-    staticTf_.sendTransform(tf);
-  }
-  services_.push_back(pnh.advertiseService("set_contact_angle", &DropletSphNode::onSetContactAngle, this));
-  services_.push_back(pnh.advertiseService("control", &DropletSphNode::onControl, this));
-  services_.push_back(pnh.advertiseService("load_scene", &DropletSphNode::onLoadScene, this));
-  services_.push_back(pnh.advertiseService("save_snapshot", &DropletSphNode::onSaveSnapshot, this));
-  services_.push_back(pnh.advertiseService("load_checkpoint", &DropletSphNode::onLoadCheckpoint, this));
-  timer_ = nh.createWallTimer(ros::WallDuration(1.0 / publishRate_), &DropletSphNode::onPublish, this);
-  // Live tuning: the fields start from the scene's wetting law and the parameters.
-  showWetting(scene_.wetting, inForce_);
+  pnh_ = pnh;
+  showWetting(scene_.wetting, inForce_);  // live tuning starts from the scene and the parameters
   inForce_.publish_rate = publishRate_, inForce_.paused = !autostart_;
-  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<DropletSphConfig>>(reconfigureMutex_, pnh);
-  reconfigure_->updateConfig(inForce_);
-  reconfigure_->setCallback([this](DropletSphConfig& c, uint32_t level) { onReconfigure(c, level); });
+  advertiseAll();
+  timer_ = nh.createWallTimer(ros::WallDuration(1.0 / publishRate_), &DropletSphNode::onPublish, this);
+  masterWatch_ = nh.createWallTimer(ros::WallDuration(1.0), &DropletSphNode::onMasterWatch, this);
   worker_ = std::thread(&DropletSphNode::solverLoop, this);
   ROS_INFO("droplet_sph_node: scene '%s', %zu fluid + %zu wall particles, publishing at %.1f Hz in frame '%s'",
            scene_.name.c_str(), solver_->particles().nFluid, solver_->particles().nWall, publishRate_,
@@ -262,9 +243,67 @@ void DropletSphNode::takeSnapshot(State state, const std::string& error) {
   snap_.scale = std::max(scene_.width(), scene_.height());
 }
 
+// ------------------------------------------------------------------ registration
+
+void DropletSphNode::advertiseAll() {
+  std::lock_guard<std::mutex> lock(registrationMutex_);
+  // Old handles first: a topic still advertised by this node would not be registered again.
+  // Shutting one down waits for its running callbacks, so no other lock is held meanwhile.
+  for (ros::Publisher* p : {&particlesPub_, &anglePub_, &spreadPub_, &statusPub_, &markersPub_}) p->shutdown();
+  for (ros::ServiceServer& s : services_) s.shutdown();
+  services_.clear();
+  std::unique_ptr<dynamic_reconfigure::Server<DropletSphConfig>> old;
+  {
+    boost::recursive_mutex::scoped_lock reconfigureLock(reconfigureMutex_);
+    old = std::move(reconfigure_);
+  }
+  old.reset();
+  staticTf_.reset();
+  particlesPub_ = pnh_.advertise<sensor_msgs::PointCloud2>("particles", 2);
+  anglePub_ = pnh_.advertise<ContactAngle>("contact_angle", 10);
+  spreadPub_ = pnh_.advertise<SpreadFactor>("spread_factor", 10);
+  statusPub_ = pnh_.advertise<SolverStatus>("status", 10);
+  markersPub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 2);
+  if (!parentFrame_.empty()) {  // so that rviz's fixed frame (world) has our frame: no TF warning
+    staticTf_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
+    geometry_msgs::TransformStamped tf;
+    tf.header.stamp = ros::Time::now();
+    tf.header.frame_id = parentFrame_;
+    tf.child_frame_id = frameId_;
+    tf.transform.rotation.w = 1.0;
+    staticTf_->sendTransform(tf);
+  }
+  services_.push_back(pnh_.advertiseService("set_contact_angle", &DropletSphNode::onSetContactAngle, this));
+  services_.push_back(pnh_.advertiseService("control", &DropletSphNode::onControl, this));
+  services_.push_back(pnh_.advertiseService("load_scene", &DropletSphNode::onLoadScene, this));
+  services_.push_back(pnh_.advertiseService("save_snapshot", &DropletSphNode::onSaveSnapshot, this));
+  services_.push_back(pnh_.advertiseService("load_checkpoint", &DropletSphNode::onLoadCheckpoint, this));
+  boost::recursive_mutex::scoped_lock reconfigureLock(reconfigureMutex_);
+  reconfigure_ = std::make_unique<dynamic_reconfigure::Server<DropletSphConfig>>(reconfigureMutex_, pnh_);
+  reconfigure_->updateConfig(inForce_);
+  reconfigure_->setCallback([this](DropletSphConfig& c, uint32_t level) { onReconfigure(c, level); });
+}
+
+void DropletSphNode::onMasterWatch(const ros::WallTimerEvent&) {
+  XmlRpc::XmlRpcValue args, result, payload;
+  args[0] = ros::this_node::getName();
+  if (!ros::master::execute("getPid", args, result, payload, false) || payload.getType() != XmlRpc::XmlRpcValue::TypeInt) {
+    if (!masterLost_) ROS_WARN("droplet_sph_node: the master at %s is gone; the run goes on", ros::master::getURI().c_str());
+    masterLost_ = true;
+    return;
+  }
+  const int pid = static_cast<int>(payload);
+  if (masterPid_ != 0 && (pid != masterPid_ || masterLost_)) {
+    advertiseAll();
+    ROS_WARN("droplet_sph_node: a new master (pid %d): topics, services and the reconfigure server registered again", pid);
+  }
+  masterPid_ = pid, masterLost_ = false;
+}
+
 // ------------------------------------------------------------------ publishing
 
 void DropletSphNode::onPublish(const ros::WallTimerEvent&) {
+  std::lock_guard<std::mutex> registration(registrationMutex_);
   Snapshot s;
   {
     std::lock_guard<std::mutex> lock(snapMutex_);

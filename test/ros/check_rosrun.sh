@@ -2,7 +2,9 @@
 # rosrun and roslaunch as a user types them, under a real master (issue 15 item 1):
 #  1. from the devel space: rosrun droplet_sph droplet_sph_node, its topics decoded by
 #     rostopic (the PointCloud2 too: python3-sensor-msgs), a rosbag of it drawn by
-#     scripts/plot_bag.py;
+#     scripts/plot_bag.py, a recording cut by SIGKILL recovered by rosbag reindex,
+#     ~load_checkpoint continuing a CLI checkpoint bit-identically, and the node registering
+#     again with a restarted master;
 #  2. from the install space `cmake --install BUILD_DIR` makes (at the configured
 #     CMAKE_INSTALL_PREFIX: catkin writes its setup files there), in a clean environment:
 #     rospack finds the installed package, rosrun and roslaunch start the installed node.
@@ -45,6 +47,22 @@ in_env "$DEVEL/setup.bash" "rosbag record --duration=3 -O $WORK/run.bag /droplet
 grep -q "plot_bag: $WORK/run.png (/droplet_sph_node): [1-9][0-9]* contact_angle" "$WORK/plot.txt" \
   || fail "plot_bag summary: $(cat "$WORK/plot.txt")"
 [[ $(stat -c %s "$WORK/run.png") -gt 20000 ]] || fail "plot_bag wrote no real figure: $(ls -l "$WORK/run.png")"
+# A recording cut by SIGKILL (no index written: run_killed.bag.active) is recovered by
+# `rosbag reindex` and then reads and plots like any bag.
+# rosbag writes in chunks (768 KB by default) and SIGKILL loses the unwritten one: with the
+# particle cloud (~0.8 MB/s at 10 Hz here) most of 4 s is on disk.
+in_env "$DEVEL/setup.bash" "rosbag record -O $WORK/run_killed.bag /droplet_sph_node/contact_angle /droplet_sph_node/spread_factor /droplet_sph_node/status /droplet_sph_node/particles" \
+  > "$WORK/record_killed.log" 2>&1 &
+REC=$!
+sleep 4
+pkill -9 -f "$WORK/run_killed.bag"; wait $REC 2>/dev/null || true  # the rosbag wrapper and its recorder
+[[ -f $WORK/run_killed.bag.active ]] || fail "no .bag.active left by the killed recorder: $(ls "$WORK")"
+in_env "$DEVEL/setup.bash" "rosbag reindex $WORK/run_killed.bag.active" > "$WORK/reindex.log" 2>&1 \
+  || fail "rosbag reindex failed: $(tail -3 "$WORK/reindex.log")"
+/usr/bin/python3 "$SRC/scripts/plot_bag.py" "$WORK/run_killed.bag.active" "$WORK/run_killed.png" > "$WORK/plot_killed.txt" 2>&1 \
+  || fail "plot_bag of the reindexed bag failed: $(tail -3 "$WORK/plot_killed.txt")"
+grep -q "): [1-9][0-9]* contact_angle" "$WORK/plot_killed.txt" || fail "reindexed bag: $(cat "$WORK/plot_killed.txt")"
+echo "check_rosrun: a recording killed by SIGKILL was recovered by rosbag reindex ($(grep -o '[0-9]* contact_angle' "$WORK/plot_killed.txt") messages)"
 # ~load_checkpoint continues a CLI checkpoint bit-identically (issue 15 item 7): the CLI runs
 # 50 steps of the default scene (fixed dt), checkpointing every 20; the node, paused, loads
 # the step-40 checkpoint, takes 10 steps and saves a snapshot, which must equal the CLI's
@@ -86,6 +104,24 @@ for name in ("x", "y", "vx", "vy", "p", "rho", "phase", "id"):
 sys.exit(0 if ok else 1)
 PY
 echo "check_rosrun: ~load_checkpoint continued the CLI's checkpoint bit-identically"
+
+# The master restarted under the running node: it registers again and keeps serving.
+kill $MASTER; wait $MASTER 2>/dev/null || true
+pkill -f "rosmaster --core -p $PORT" 2>/dev/null || true
+sleep 1
+in_env "$DEVEL/setup.bash" "roscore -p $PORT" > "$WORK/roscore2.log" 2>&1 &
+MASTER=$!
+call control "{command: resume}" > /dev/null 2>&1 || true  # the new master may not be up yet
+ok=0
+for _ in $(seq 60); do
+  if in_env "$DEVEL/setup.bash" "timeout 5 rostopic echo -n 1 /droplet_sph_node/status/state" 2>/dev/null | grep -q .; then ok=1; break; fi
+  sleep 0.5
+done
+(( ok )) || fail "no ~status from the node after the master restarted: $(tail -3 "$WORK/devel_node.log")"
+reply=$(call control "{command: pause}")
+grep -q "success: True" <<< "$reply" || fail "~control after the master restart: $reply"
+grep -q "registered again" "$WORK/devel_node.log" || fail "the node did not say it registered again"
+echo "check_rosrun: after a master restart the node registered again (topics and services)"
 in_env "$DEVEL/setup.bash" "rosnode kill /droplet_sph_node" > /dev/null
 wait $NODE || fail "the node did not shut down cleanly on rosnode kill: $(tail -3 "$WORK/devel_node.log")"
 echo "check_rosrun: devel space: rosrun started the node, contact_angle and the PointCloud2 decoded"

@@ -55,6 +55,10 @@ private:
   void solverLoop();
   void takeSnapshot(State state, const std::string& error);
   void onPublish(const ros::WallTimerEvent&);
+  // Publishers, services, the reconfigure server and the static transform, with the master.
+  void advertiseAll();
+  // roscpp does not register again with a restarted master: watch its pid, re-advertise.
+  void onMasterWatch(const ros::WallTimerEvent&);
   bool onSetContactAngle(SetContactAngle::Request& req, SetContactAngle::Response& res);
   bool onControl(Control::Request& req, Control::Response& res);
   // The checks and effects of the two services above, shared with onReconfigure.
@@ -77,10 +81,14 @@ private:
   Schedule checkpoints_;
   bool autostart_ = true, exitAtEnd_ = false;
 
+  ros::NodeHandle pnh_;
+  std::mutex registrationMutex_;  // the publishers and services below, while re-advertised
   ros::Publisher particlesPub_, anglePub_, spreadPub_, statusPub_, markersPub_;
-  tf2_ros::StaticTransformBroadcaster staticTf_;
+  std::unique_ptr<tf2_ros::StaticTransformBroadcaster> staticTf_;
   std::vector<ros::ServiceServer> services_;
-  ros::WallTimer timer_;
+  ros::WallTimer timer_, masterWatch_;
+  int masterPid_ = 0;
+  bool masterLost_ = false;
   boost::recursive_mutex reconfigureMutex_;
   std::unique_ptr<dynamic_reconfigure::Server<DropletSphConfig>> reconfigure_;
   DropletSphConfig inForce_;  // the reconfigure fields as applied (reconfigureMutex_)
