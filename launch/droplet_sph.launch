@@ -10,6 +10,8 @@
   <arg name="exit_at_end" default="false"/>
   <arg name="output_dir" default=""/>
   <arg name="ns" default="/"/>
+  <!-- the node's topics by their full names, so that the bag stores /NS/droplet_sph/... -->
+  <arg name="topics" value="$(eval ('/' + arg('ns').strip('/') if arg('ns').strip('/') else '') + '/droplet_sph')"/>
 
   <group ns="$(arg ns)">
     <node pkg="droplet_sph" type="droplet_sph_node" name="droplet_sph" output="screen" required="true">
@@ -20,7 +22,7 @@
     </node>
 
     <node if="$(eval arg('record') != '')" pkg="rosbag" type="record" name="recorder"
-          args="-O $(arg record) droplet_sph/particles droplet_sph/contact_angle droplet_sph/spread_factor droplet_sph/status droplet_sph/markers"/>
+          args="-O $(arg record) $(arg topics)/particles $(arg topics)/contact_angle $(arg topics)/spread_factor $(arg topics)/status $(arg topics)/markers"/>
 
     <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find droplet_sph)/config/droplet_sph.rviz"/>
   </group>
