@@ -503,6 +503,23 @@ void DropletSphNode::showInReconfigure(const std::function<void(DropletSphConfig
   if (reconfigure_) reconfigure_->updateConfig(inForce_);
 }
 
+std::string DropletSphNode::queueScene(std::unique_ptr<Scene> scene, std::optional<SolverState> state) {
+  std::string notes;
+  for (const std::string& note : {angleRangeNote(scene->wetting), backgroundNote(*scene)}) {
+    if (note.empty()) continue;
+    notes += "; note: " + note;
+    ROS_WARN("droplet_sph_node: scene '%s': %s", scene->name.c_str(), note.c_str());
+  }
+  const WettingProps wetting = scene->wetting;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    pendingScene_ = std::move(scene);
+    pendingState_ = std::move(state);
+  }
+  showInReconfigure([&](DropletSphConfig& c) { showWetting(wetting, c); });
+  return notes;
+}
+
 bool DropletSphNode::onLoadScene(LoadScene::Request& req, LoadScene::Response& res) {
   res.success = false;
   if (req.path.empty() == req.yaml.empty()) {
@@ -512,19 +529,9 @@ bool DropletSphNode::onLoadScene(LoadScene::Request& req, LoadScene::Response& r
   try {
     auto scene = std::make_unique<Scene>(req.path.empty() ? loadSceneText(req.yaml) : loadSceneFile(req.path));
     Solver probe(*scene);  // a scene that cannot even start is refused here
-    std::unique_lock<std::mutex> lock(mutex_);
     res.message = "loaded scene '" + scene->name + "' (" + std::to_string(probe.particles().nFluid) + " fluid particles)";
-    for (const std::string& note : {angleRangeNote(scene->wetting), backgroundNote(*scene)}) {
-      if (note.empty()) continue;
-      res.message += "; note: " + note;
-      ROS_WARN("droplet_sph_node: scene '%s': %s", scene->name.c_str(), note.c_str());
-    }
-    const WettingProps wetting = scene->wetting;
-    pendingScene_ = std::move(scene);
-    pendingState_.reset();  // a fresh start, not an earlier request's checkpoint
+    res.message += queueScene(std::move(scene), std::nullopt);  // a fresh start
     res.success = true;
-    lock.unlock();
-    showInReconfigure([&](DropletSphConfig& c) { showWetting(wetting, c); });
   } catch (const std::exception& e) {
     res.message = e.what();
   }
@@ -537,16 +544,10 @@ bool DropletSphNode::onLoadCheckpoint(LoadCheckpoint::Request& req, LoadCheckpoi
     Checkpoint c = readCheckpoint(req.path);
     Solver probe(c.scene);
     probe.restore(c.state);  // a state that does not fit its scene is refused here
-    auto scene = std::make_unique<Scene>(std::move(c.scene));
-    std::unique_lock<std::mutex> lock(mutex_);
-    res.message = "continuing scene '" + scene->name + "' from " + req.path + " at t = " +
+    res.message = "continuing scene '" + c.scene.name + "' from " + req.path + " at t = " +
                   std::to_string(probe.time()) + ", step " + std::to_string(probe.stepCount());
-    const WettingProps wetting = scene->wetting;
-    pendingScene_ = std::move(scene);
-    pendingState_ = std::move(c.state);
+    res.message += queueScene(std::make_unique<Scene>(std::move(c.scene)), std::move(c.state));
     res.success = true;
-    lock.unlock();
-    showInReconfigure([&](DropletSphConfig& cfg) { showWetting(wetting, cfg); });
   } catch (const std::exception& e) {
     res.message = req.path + ": " + e.what();
   }

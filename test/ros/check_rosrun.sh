@@ -77,15 +77,15 @@ grep -q "success: True" <<< "$reply" || fail "load_checkpoint refused: $reply"
 grep -q "step 40" <<< "$reply" || fail "load_checkpoint did not start at step 40: $reply"
 bad=$(call load_checkpoint "{path: '$WORK/none.h5'}")
 grep -q "success: False" <<< "$bad" || fail "a missing checkpoint was accepted: $bad"
-for _ in $(seq 100); do  # the load is applied by the solver thread
-  in_env "$DEVEL/setup.bash" "rostopic echo -n 1 /droplet_sph_node/status/step" 2>/dev/null | grep -q "^40$" && break
-  sleep 0.1
-done
+wait_step() {  # until ~status reports step $1 (at most 100 tries)
+  for _ in $(seq 100); do
+    in_env "$DEVEL/setup.bash" "rostopic echo -n 1 /droplet_sph_node/status/step" 2>/dev/null | grep -q "^$1$" && return
+    sleep 0.1
+  done
+}
+wait_step 40  # the load is applied by the solver thread
 call control "{command: step, steps: 10}" > /dev/null
-for _ in $(seq 100); do
-  in_env "$DEVEL/setup.bash" "rostopic echo -n 1 /droplet_sph_node/status/step" 2>/dev/null | grep -q "^50$" && break
-  sleep 0.1
-done
+wait_step 50
 call save_snapshot "{path: '$WORK/snapshot.h5'}" | grep -q "success: True" || fail "save_snapshot failed"
 /usr/bin/python3 - "$WORK/cli/run.h5" "$WORK/snapshot.h5" <<'PY' || fail "the node's continued run differs from the CLI's"
 import sys

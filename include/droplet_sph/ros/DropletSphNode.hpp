@@ -69,6 +69,9 @@ private:
   void showInReconfigure(const std::function<void(DropletSphConfig&)>& change);
   bool onLoadScene(LoadScene::Request& req, LoadScene::Response& res);
   bool onLoadCheckpoint(LoadCheckpoint::Request& req, LoadCheckpoint::Response& res);
+  // Both loads: the scene (and, from a checkpoint, its state) for the solver thread to take
+  // up, the scene's notes (returned as "; note: ..." and logged), the reconfigure fields.
+  std::string queueScene(std::unique_ptr<Scene> scene, std::optional<SolverState> state);
   bool onSaveSnapshot(SaveSnapshot::Request& req, SaveSnapshot::Response& res);
 
   // parameters
