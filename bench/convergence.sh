@@ -23,7 +23,7 @@ run_n() {
   for kv in ${SET:-}; do sets+=(--set "$kv"); done
   if [[ ${BACKGROUND:-} == scaled ]]; then
     local pb
-    pb=$(/usr/bin/python3 -c "print(max(100.0, 1.5 * 1.0 / (0.5 / $n)))")
+    pb=$(bash bench/scaled_background.sh "$n")
     sets+=(--set phases.liquid.background=$pb --set phases.gas.background=$pb)
   fi
   LD_LIBRARY_PATH=$BIN "$BIN/droplet_sph_run" config/scenes/relax60.yaml --out "$OUT/n$n" --threads 1 "${sets[@]}" \

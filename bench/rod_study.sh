@@ -21,7 +21,7 @@ BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
 background() {  # the override for N particles per 0.5
   [[ ${BACKGROUND:-} == scaled ]] || return 0
   local pb
-  pb=$(/usr/bin/python3 -c "print(max(100.0, 1.5 * 1.0 / (0.5 / $1)))")
+  pb=$(bash bench/scaled_background.sh "$1")
   echo "phases.liquid.background=$pb phases.gas.background=$pb"
 }
 run_case() {  # name, then scene overrides
