@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
-# The range of contact angles the corrected model reaches (issue 8's extreme-angle misses):
-# the relax60 half drop (R = 0.25, symmetry at x = 0, no-slip wall, mu 0.15) switched to
-# theta_D = 15 ... 175 degrees, one run per angle at DX (default 0.5/30). Angles below 60 use
-# the wide domain of config/scenes/hard/theta15.yaml (1.0 x 0.4, t = 8), the others that of
-# theta175.yaml (0.5 x 0.5, t = 4.4). One thread per run, JOBS runs at a time (bench/sweep.py): about 2 minutes
-# on 2 cores at 0.5/30 (about 8 at 0.5/45). Then bench/angle_range.py prints the table for
-# bench/RESULTS.md: the circle-fit angle and D/D0 (means over the last 20%) against the exact
-# cap, and the wall-parallel force per unit length that angle balances (alpha cos theta).
+# The range of contact angles the corrected model reaches (issue 13): the relax60 drop's area
+# (R0 = 0.25, D0 = 0.5, symmetry at x = 0, no-slip wall, mu 0.15) at theta_D = 10 ... 170,
+# one run per angle at DX (default 0.5/30). Angles below 60 start from a cap 15 degrees above
+# the target on the wide domain of config/scenes/hard/cap_small_angle.yaml (1.0 x 0.4, t = 12:
+# a small-angle wedge creeps), the others from the 90-degree half disc of theta175.yaml
+# (0.5 x 0.5), run to t = 10. One thread per run, JOBS runs at a time (bench/sweep.py): about
+# 6 minutes on 2 cores at 0.5/30 (about 20 at 0.5/45). Then bench/angle_range.py prints the
+# table for bench/RESULTS.md: the circle-fit angle and D/D0 (means over the last 20%) against
+# the exact cap, and the wall-parallel force per unit length that angle balances (alpha cos theta).
 # A third argument is one more scene override, e.g. wetting.closure=line_force (its own folder);
 # ANGLES="15 30" picks the angles (default 10 15 20 30 45 60 90 120 135 150 160 165 170).
 #   bash bench/angle_range.sh [JOBS] [DX] [KEY=VALUE]
@@ -23,14 +24,16 @@ BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
 # keeps the runs a cut sweep finished, else every angle runs again.
 low=() high=()
 for theta in "${ANGLES[@]}"; do (( theta < 60 )) && low+=("$theta") || high+=("$theta"); done
-sweep() {  # SCENE ANGLES...
-  local scene=$1; shift
-  (( $# )) || return 0
+sweep() {  # SCENE GRID [SET]
+  local scene=$1 grid=$2 set=${3:-}
   LD_LIBRARY_PATH=$BIN /usr/bin/python3 bench/sweep.py --out "$OUT" --scene "$scene" --runner "$BIN/droplet_sph_run" \
-    --workers "$JOBS" --name 'theta{wetting.theta_deg}' --grid "wetting.theta_deg=$(IFS=,; echo "$*")" \
+    --workers "$JOBS" --name 'theta{wetting.theta_deg}' --grid "$grid" ${set:+--set "$set"} \
     --set resolution.dx="$DX" ${EXTRA:+--set "$EXTRA"} $([[ ${RESUME:-} == 1 ]] || echo --fresh) \
     || echo "angle_range: some runs did not finish (see $OUT/theta*.log)"
 }
-sweep config/scenes/hard/theta15.yaml "${low[@]}"
-sweep config/scenes/hard/theta175.yaml "${high[@]}"
+join() { local IFS=,; echo "$*"; }
+capped=()
+for theta in ${low[@]+"${low[@]}"}; do capped+=("$theta:$((theta + 15))"); done
+(( ${#low[@]} )) && sweep config/scenes/hard/cap_small_angle.yaml "wetting.theta_deg:bodies.0.theta_deg=$(join "${capped[@]}")"
+(( ${#high[@]} )) && sweep config/scenes/hard/theta175.yaml "wetting.theta_deg=$(join "${high[@]}")" time.end=10
 /usr/bin/python3 bench/angle_range.py "$OUT" "${ANGLES[@]}"

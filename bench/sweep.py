@@ -1,7 +1,8 @@
 #!/usr/bin/env python3
 """Parameter sweeps of droplet_sph_run on Dask distributed (Debian's python3-distributed).
 
-Each combination of the grid (`--grid key=v1,v2,...`, repeatable: a cross product) and the
+Each combination of the grid (`--grid key=v1,v2,...`, repeatable: a cross product; linked
+keys `--grid k1:k2=a1:b1,a2:b2` set two keys together on one axis) and the
 scenes (`--scene`, repeatable) is one task: a droplet_sph_run process with one thread, its
 own output folder under OUT, the overrides as --set. Tasks run on a LocalCluster of
 --workers single-threaded workers by default, or on the workers of an existing scheduler
@@ -65,13 +66,21 @@ def folder_name(template, scene, combo):
 
 
 def parse_grid(items):
-    grid = {}
+    """--grid KEY=V1,V2,... or linked keys K1:K2=a1:b1,a2:b2 (one axis of the cross product
+    whose runs set both keys together): a list of (keys, [value tuples])."""
+    grid = []
     for g in items:
         key, _, values = g.partition("=")
-        if not key or not values:
-            sys.exit("sweep: --grid %r: give KEY=V1,V2,..." % g)
-        grid[key] = values.split(",")
+        keys = key.split(":")
+        tuples = [tuple(v.split(":")) for v in values.split(",")] if values else []
+        if not key or not values or any(not k for k in keys) or any(len(t) != len(keys) for t in tuples):
+            sys.exit("sweep: --grid %r: give KEY=V1,V2,... or K1:K2=A1:B1,A2:B2,..." % g)
+        grid.append((keys, tuples))
     return grid
+
+
+def grid_keys(grid):
+    return [k for keys, _ in grid for k in keys]
 
 
 def plot(rows, grid, metric, path):
@@ -80,7 +89,7 @@ def plot(rows, grid, metric, path):
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    keys = list(grid)
+    keys = grid_keys(grid)
     fig, ax = plt.subplots(figsize=(7, 4.5))
     if not keys:
         return
@@ -131,8 +140,8 @@ def main():
     os.makedirs(out, exist_ok=True)
     tasks = []
     for scene in a.scene:
-        for values in itertools.product(*grid.values()) if grid else [()]:
-            combo = dict(zip(grid, values))
+        for values in itertools.product(*[vals for _, vals in grid]):
+            combo = {k: v for (keys, _), tup in zip(grid, values) for k, v in zip(keys, tup)}
             sets = list(a.set) + ["%s=%s" % kv for kv in combo.items()]
             tasks.append((os.path.abspath(scene), combo, sets, os.path.join(out, folder_name(a.name, scene, combo))))
     if len({t[3] for t in tasks}) != len(tasks):
@@ -166,7 +175,7 @@ def main():
     if cluster:
         cluster.close()
     rows.sort(key=lambda r: r["folder"])
-    fields = ["scene", "folder", "status", "wall_time_s"] + list(grid) + list(METRICS)
+    fields = ["scene", "folder", "status", "wall_time_s"] + grid_keys(grid) + list(METRICS)
     with open(os.path.join(out, "summary.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields)
         w.writeheader()

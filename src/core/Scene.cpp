@@ -442,7 +442,9 @@ Scene buildScene(const YAML::Node& root) {
     wp.contactLayers = static_cast<int>(w.number("contact_layers", 2.0, 1, 4));
     wp.contactWidth = w.number("contact_width", 1.0, 0.5, 10);
     wp.speedWindow = w.number("speed_window", 0.0, 0, kInf);  // 0: 2% of time.end
-    const std::string ws = w.text("wall_stress", std::string("mirror"), {"mirror", "zero", "colour"});
+    // The line force needs the walls' own stress band (WallStress::Colour); eq. 12 the mirror.
+    const std::string ws = w.text("wall_stress", std::string(wp.closure == WettingProps::Closure::LineForce ? "colour" : "mirror"),
+                                  {"mirror", "zero", "colour"});
     wp.wallStress = ws == "zero" ? WettingProps::WallStress::Zero
                     : ws == "colour" ? WettingProps::WallStress::Colour
                                      : WettingProps::WallStress::Mirror;

@@ -284,7 +284,7 @@ void Solver::evaluateForces() {
   computeAccelerations();
   lap(timings_.forces);
   if (scene_.surfaceTension.on && scene_.wetting.model == WettingProps::Model::Corrected)
-    wetting_.applyLineForces(ps_, kernel_);
+    wetting_.applyLineForces(ps_, kernel_, wallTangentialStress_);
   lap(timings_.wetting);
 }
 
@@ -561,11 +561,14 @@ void Solver::computeAccelerations() {
   // Corrected model: a wall neighbour takes the fluid particle's own tensor (see WettingProps).
   const bool mirrorWall = scene_.wetting.model == WettingProps::Model::Corrected &&
                           scene_.wetting.wallStress == WettingProps::WallStress::Mirror;
-  // The line-force closure: a wall takes only the normal part of a fluid's surface stress;
-  // the wall-parallel force at a contact line is Young's (Wetting::applyLineForces).
-  const bool normalOnly = scene_.wetting.model == WettingProps::Model::Corrected &&
-                          scene_.wetting.closure == WettingProps::Closure::LineForce;
+  // The line-force closure: the wall-parallel part of each fluid particle's wall surface-stress
+  // pairs is recorded, so that Wetting::applyLineForces can replace its sum at each contact
+  // line by Young's force.
+  const bool lineForce = scene_.wetting.model == WettingProps::Model::Corrected &&
+                         scene_.wetting.closure == WettingProps::Closure::LineForce;
   const size_t nF = ps_.nFluid;
+  if (lineForce) wallTangentialStress_.assign(nF, Vec2::Zero());
+  Vec2* __restrict wallTan = lineForce ? wallTangentialStress_.data() : nullptr;
   const Vec2* __restrict wallT = wallTangent_.data();
   // Per particle once rather than per pair: 1/sigma^2 and p/sigma^2.
   const size_t n = ps_.size();
@@ -602,7 +605,7 @@ void Solver::computeAccelerations() {
     const Vec2 ri = r[i], vi = v[i];
     const bool piI = surfaceTension && hasPi[i];
     const Sym2 piTermI = Pi[i] * invS2i;
-    Vec2 force = Vec2::Zero();
+    Vec2 force = Vec2::Zero(), stWallTan = Vec2::Zero();
     for (uint32_t k = start[i]; k < start[i + 1]; ++k) {
       const int32_t j = nb[k];
       const double Fr = fr[k];
@@ -611,17 +614,17 @@ void Solver::computeAccelerations() {
       if (surfaceTension && (piI || hasPi[j])) {
         const Sym2& piJ = mirrorWall && phase[j] == kSolid ? Pi[i] : Pi[j];
         const Vec2 st = Fr * ((piTermI + piJ * invS2[j]) * dr);
-        if (normalOnly && phase[j] == kSolid) {
+        force += st;
+        if (wallTan && phase[j] == kSolid) {
           const Vec2 t = wallT[j - nF];
-          force += st - st.dot(t) * t;
-        } else {
-          force += st;
+          stWallTan += st.dot(t) * t;
         }
       }
       if (phase[j] == kSolid && !noSlip[j]) continue;  // free-slip wall: no viscous part
       force += etaI[phase[j]] * (invS2i + invS2[j]) * Fr * (vi - v[j]);
     }
     ps_.a[i] = force / ps_.m[i] + g;
+    if (wallTan) wallTan[i] = stWallTan;
   }
 }
 

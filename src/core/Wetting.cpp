@@ -154,7 +154,8 @@ std::string angleRangeNote(const WettingProps& w) {
                     "%s = %g degrees is outside [%g, %g], the range the line-force closure reaches within 3 "
                     "degrees; %s; see bench/RESULTS.md, contact-angle range",
                     name, theta, lo, hi,
-                    theta < lo ? "expect the drop to stall near 36-39 degrees" : "expect it to stall near 154-158 degrees");
+                    theta < lo ? "expect the drop to creep and stop short of it (10 reaches ~20, 20 ~25 at 0.5/45)"
+                               : "expect it to stop short of it or to leave the wall (165 reaches ~162; 170 lifts off)");
       return buf;
     }
     return "";
@@ -223,6 +224,13 @@ const ContactLine* nearestLine(const std::vector<ContactLine>& lines, int k, dou
   for (const ContactLine& cl : lines)
     if (cl.wall == k && (!best || std::abs(cl.s - s) < std::abs(best->s - s))) best = &cl;
   return best;
+}
+// The wall p lies nearest to (least height above it; walls_ is never empty when lines exist).
+int nearestWall(const std::vector<WallSide>& walls, const Vec2& p) {
+  int k = 0;
+  for (size_t w = 1; w < walls.size(); ++w)
+    if (walls[w].height(p) < walls[k].height(p)) k = static_cast<int>(w);
+  return k;
 }
 }  // namespace
 
@@ -334,12 +342,28 @@ void Wetting::correctNormals(ParticleSet& ps) {
   }
 }
 
-void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel) {
+void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::vector<Vec2>& wallTangential) {
   const WettingProps& wp = scene_.wetting;
   wallReaction_ = Vec2::Zero();
   if (wp.model != WettingProps::Model::Corrected || wp.closure != WettingProps::Closure::LineForce) return;
   const size_t nl = lines_.size();
   const double support2 = kernel.support() * kernel.support(), alpha = scene_.surfaceTension.alpha;
+  // Young's force at each line, less the interface's traction on the wall there (S_l).
+  std::vector<Vec2> force(nl);
+  for (size_t l = 0; l < nl; ++l) force[l] = alpha * std::cos(lineTheta_[l]) * lines_[l].towardGas;
+  Vec2 total = Vec2::Zero();
+  for (size_t i = 0; i < ps.nFluid; ++i) {
+    const Vec2& t = wallTangential[i];
+    if (t.x() == 0.0 && t.y() == 0.0) continue;
+    total += t;
+    const int k = nearestWall(walls_, ps.r[i]);
+    if (const ContactLine* cl = nearestLine(lines_, k, walls_[k].s(ps.r[i]))) {
+      force[cl - lines_.data()] -= t;
+    } else {
+      ps.a[i] -= t / ps.m[i];
+      total -= t;
+    }
+  }
   // Per line the normalisation sum_j m_j W(|r_j - x_l|), ghosts included.
   std::vector<double> massW(nl, 0.0);
   auto visit = [&](size_t i) {
@@ -353,8 +377,7 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel) {
   // The line forces: an acceleration that depends only on the distance to the line's point.
   std::vector<Vec2> accel(nl, Vec2::Zero());  // F_l / sum_j m_j W_j
   for (size_t l = 0; l < nl; ++l)
-    if (massW[l] > 0.0) accel[l] = alpha * std::cos(lineTheta_[l]) / massW[l] * lines_[l].towardGas;
-  Vec2 total = Vec2::Zero();
+    if (massW[l] > 0.0) accel[l] = force[l] / massW[l];
   for (size_t i = 0; i < ps.nFluid; ++i) {
     Vec2 a = Vec2::Zero();
     for (size_t l = 0; l < nl; ++l) {

@@ -107,11 +107,11 @@ TEST(LineForce, AngleRangeNoteFollowsTheClosure) {
   w.thetaDeg = 150.0;
   EXPECT_EQ(angleRangeNote(w), "");  // eq. 12 would note it (above 135)
   w.thetaDeg = 20.0;
-  EXPECT_NE(angleRangeNote(w).find("outside [45, 150], the range the line-force closure"), std::string::npos)
+  EXPECT_NE(angleRangeNote(w).find("outside [30, 160], the range the line-force closure"), std::string::npos)
       << angleRangeNote(w);
   w.law = WettingProps::AngleLaw::Hysteresis;
-  w.thetaRDeg = 50, w.thetaADeg = 160;
-  EXPECT_NE(angleRangeNote(w).find("theta_a = 160"), std::string::npos) << angleRangeNote(w);
+  w.thetaRDeg = 50, w.thetaADeg = 165;
+  EXPECT_NE(angleRangeNote(w).find("theta_a = 165"), std::string::npos) << angleRangeNote(w);
   w.thetaADeg = 80;
   EXPECT_EQ(angleRangeNote(w), "");
 }

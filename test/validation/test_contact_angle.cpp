@@ -37,13 +37,13 @@ AngleRun run(const std::string& file, const Overrides& o) {
 double exactSpread(const AngleRun& r, double thetaDeg) { return exactCap(r.area, thetaDeg * kDeg).wetted / 0.5; }
 
 TEST(ContactAngle, LineForceHolds150ThatEq12Cannot) {
-  // The relax60 half drop switched from 90 to theta_D = 150 (theta175.yaml at 0.5/30). Eq. 12
-  // stalls at 134 there (bench/RESULTS.md); the line force: 151.59 degrees, D/D0 0.3219 at
-  // 0.5/30, -11% (0.5/45: 151.14, -10.7%; the base is 11 particles wide at 0.5/30, and the
-  // first-layer base length comes out about one particle short).
+  // The relax60 half drop switched from 90 to theta_D = 150 (theta175.yaml at 0.5/30, run to
+  // t = 10: at t = 4.4 the angle still rises). Eq. 12 stalls at 134 there (bench/RESULTS.md);
+  // the line force (commit of 2026-12-16, walls' own stress band): 148.3 degrees, D/D0 +14%
+  // (the base is 11 particles wide at 0.5/30 and comes out about one particle wide).
   // Tolerances 3 degrees (the closure's stated range) and 20%.
-  const AngleRun r = run("config/scenes/hard/theta175.yaml",
-                    {{"resolution.dx", "0.5/30"}, {"wetting.theta_deg", "150"}, {"wetting.closure", "line_force"}});
+  const AngleRun r = run("config/scenes/hard/theta175.yaml", {{"resolution.dx", "0.5/30"}, {"wetting.theta_deg", "150"},
+                                                              {"wetting.closure", "line_force"}, {"time.end", "10"}});
   EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 150.0, 3.0);
   EXPECT_NEAR(r.m.at("spread_factor") / exactSpread(r, 150), 1.0, 0.20);
 }

@@ -93,13 +93,14 @@ struct WettingProps {
   // How the wall imposes the angle at a contact line (method.md 2, 7):
   //  Eq12:      the paper: eq. 12 normals at the contact-line particles (with eq. 13). The
   //             line rests at theta_D only for 45-135 degrees (bench/RESULTS.md).
-  //  LineForce: Young's force, after the contact-line force of Huber et al. (2016): the wall
-  //             takes no wall-parallel surface-tension traction from the fluid's stress, and
-  //             each contact line gets the solid's own line force alpha cos(theta_D) along the
-  //             wall toward the gas, spread over the fluid near the triple point (reaction on
-  //             the wall). With the interface's own pull, -alpha cos(theta_act), the net
-  //             force at the line is alpha (cos theta_D - cos theta_act): zero at theta_D and
-  //             restoring on both sides at every angle. Eq. 12 and band scaling are unused.
+  //  LineForce: Young's force, after the contact-line force of Huber et al. (2016): at each
+  //             contact line the interface's wall-parallel traction on the wall is taken back
+  //             and the solid's own line force alpha cos(theta_D) along the wall toward the gas
+  //             put in its place, spread over the fluid near the triple point (reaction on the
+  //             wall; Wetting::applyLineForces). With the interface's own pull,
+  //             -alpha cos(theta_act), the net force at the line is alpha (cos theta_D -
+  //             cos theta_act): zero at theta_D and restoring on both sides at every angle.
+  //             Eq. 12 and band scaling are unused; wall_stress defaults to colour.
   enum class Closure { Eq12, LineForce } closure = Closure::Eq12;
   double speedWindow = 0.0;
   bool normalCorrection = true;  // eq. 12 at contact-line particles
@@ -113,7 +114,12 @@ struct WettingProps {
   //  Zero:   Pi_wall = 0 literally; the pair sum then transmits only half of it (measured:
   //          0.217 vs 0.433 on the 90-degree drop at theta_D = 60), so the drop settles where
   //          cos(theta) = cos(theta_D)/2.
-  //  Colour: walls carry Pi from their temporary colour (their traction goes into the wall).
+  //  Colour: walls carry Pi from their temporary colour: the part of the interface's stress
+  //          band that lies inside the wall is there, so an interface that runs along the wall
+  //          within a kernel support of it (a small-angle wedge) keeps its full tension. The
+  //          default of closure line_force (with mirror, whose band ends at the wall, the
+  //          tension near the wall falls to about 0.8 alpha and the drop stalls near 37
+  //          degrees with a one-particle film running ahead: bench/RESULTS.md).
   enum class WallStress { Mirror, Zero, Colour } wallStress = WallStress::Mirror;
   // Band scaling (ours, not the paper's; bench/RESULTS.md "Contact-angle range"): the
   // corrected particles' stress is scaled by sin(theta_act) / sin(theta_D), with sin(theta_act)

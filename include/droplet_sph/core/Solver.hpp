@@ -146,6 +146,9 @@ private:
   std::vector<double> invS2_, pTerm_;  // per particle 1/sigma^2, p/sigma^2 (force pass scratch)
   // Per wall particle (index - nFluid): the tangent of the wall side it lies deepest behind.
   std::vector<Vec2> wallTangent_;
+  // Closure line_force, per fluid particle: the wall-parallel part of the surface-stress force
+  // its wall neighbours exert (Wetting::applyLineForces takes its sum back at each line).
+  std::vector<Vec2> wallTangentialStress_;
   double sigma0_ = 0.0;
   double eta_[kNumPhases] = {0, 0, 0};
   double time_ = 0.0;

@@ -70,10 +70,11 @@ bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
 // and 0.5/45, bench/RESULTS.md "Contact-angle range"). With eq. 12 as written the rest at
 // theta_D is unstable outside 45-135 degrees and the drop stalls near the ends of that range
 // (15 degrees reaches ~41 at 0.5/30 and ~45 at 0.5/45, 175 ~122); wetting.band_scaling
-// extends the low end to 30. The line-force closure reaches 45-150 at 0.5/45 and 0.5/65 and
-// stalls below (36-39 degrees for 10-30) and above (154-158 for 160-170).
+// extends the low end to 30. The line-force closure reaches 30-160 within 1.3 degrees at
+// 0.5/45; below 30 the wedge creeps and stops short (10 -> 20, 20 -> 25 at t = 12), above 160
+// the drop stops short or leaves the wall (165 -> 162.4; 170 lifts off and lands again).
 constexpr double kReachedThetaMinDeg = 45.0, kReachedThetaMinBandScaledDeg = 30.0, kReachedThetaMaxDeg = 135.0;
-constexpr double kReachedLineForceMinDeg = 45.0, kReachedLineForceMaxDeg = 150.0;
+constexpr double kReachedLineForceMinDeg = 30.0, kReachedLineForceMaxDeg = 160.0;
 
 // "" unless the corrected model is asked for a theta_D (static), theta_e (Kistler) or a
 // hysteresis end (theta_r, theta_a) outside that range; then a one-line note naming the
@@ -110,13 +111,19 @@ public:
   // line with wetting.band_scaling); call after the surface stress is computed. Closure
   // Eq12 only.
   void correctNormals(ParticleSet& ps);
-  // Closure LineForce (Young's force, method.md 7): each contact line l gets the solid's line
-  // force F_l = alpha cos(theta_l) along the wall toward the gas, spread over the fluid near
-  // its triple point x_l with the kernel and the mass, a_i += F_l W(|r_i - x_l|) / sum_j m_j W(|r_j - x_l|)
+  // Closure LineForce (Young's force, method.md 7). The walls' surface-stress pairs act in full
+  // (they carry the part of the interface's stress band that lies inside the wall, and with it
+  // the interface's tension near the wall); wallTangential[i] is the wall-parallel part of
+  // fluid particle i's. At each contact line l that part, summed over the fluid nearest to l
+  // (S_l: the interface's traction on the wall at l), is taken back and the solid's own line
+  // force put in its place: F_l = alpha cos(theta_l) t_gas - S_l, spread over the fluid near
+  // the triple point x_l with the kernel and the mass, a_i += F_l W(|r_i - x_l|) / sum_j m_j W(|r_j - x_l|)
   // (ghosts in the sum, so that a line near a symmetry plane or periodic side shares its
-  // force with its image): the acceleration depends on the distance to x_l only, not on the
-  // phase's density. Call after the accelerations; the walls take the reaction (wallReaction).
-  void applyLineForces(ParticleSet& ps, const Kernel& kernel);
+  // force with its image). The walls' net wall-parallel surface force at l is then exactly
+  // alpha cos(theta_l) toward the gas. A fluid particle whose nearest wall has no line loses
+  // its wall-parallel part on the spot (no line, no wall-parallel surface force). Call after
+  // the accelerations; the walls take the reaction (wallReaction).
+  void applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::vector<Vec2>& wallTangential);
   // Per contact line (as contactLines()): the theta_D applied there, radians. Under the
   // hysteresis laws the line force is a static friction: F_l = F_0 - k (u_l - u_0) with u the
   // line's position toward the gas, anchored where it last slipped and held inside
@@ -124,8 +131,9 @@ public:
   // so a line advances only at theta_a and recedes only at theta_r, and theta_l = acos(F_l / alpha).
   // k = wetting.pinning_stiffness alpha / dx; a new line starts at the middle of the window.
   const std::vector<double>& lineThetas() const { return lineTheta_; }
-  // The force the fluid exerts on the walls through the line forces this step (minus the
-  // total the fluid received): momentum lost by the fluid goes into the fixed walls.
+  // The walls' reaction to the wall-parallel surface forces they exert on the fluid this step
+  // (line forces and wall-parallel stress pairs, minus their total): momentum lost by the
+  // fluid goes into the fixed walls.
   Vec2 wallReaction() const { return wallReaction_; }
   // The window of the hysteresis laws this step, radians: [receding, advancing] (under
   // kistler_hysteresis moved by the line speed, eq. 16 and its mirror); NaN for other laws.
