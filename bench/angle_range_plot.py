@@ -44,7 +44,7 @@ bx.set_xlabel("imposed theta_D [deg]")
 bx.set_ylabel("D/D0 error against the exact cap [%]")
 bx.set_ylim(-60, 60)
 bx.legend()
-fig.suptitle("relax60 half drop relaxed from 90 degrees (bench/angle_range.sh)")
+fig.suptitle("relax60 half drop (bench/angle_range.sh; each series' start and end time: bench/RESULTS.md)")
 fig.tight_layout()
 fig.savefig(out, dpi=110)
 with open(os.path.splitext(out)[0] + ".csv", "w", newline="") as f:
