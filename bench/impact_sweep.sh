@@ -6,6 +6,8 @@
 # Then bench/impact_plots.py: max spread vs angle against both branches of eq. 15, D/D0
 # and the dynamic angle vs dimensionless time, particle snapshots at maximum spread, and
 # a table (markdown) on stdout.
+# SET=KEY=VALUE adds one more override to every run (its own folder), e.g.
+# SET=wetting.closure=line_force.
 #   bash bench/impact_sweep.sh [JOBS] [N]
 # One thread per run, JOBS runs at a time (default: the number of cores). About 15 minutes
 # of one core per water run at N = 100 (25 for the two wide ones) and 15 for the glycerin one.
@@ -13,17 +15,18 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=${1:-$(nproc)}
 N=${2:-100}
-RUN=devel/lib/droplet_sph/droplet_sph_run
-[[ -x $RUN ]] || bash scripts/build.sh
-OUT=bench/out/impact_n$N
+SET=${SET:-}
+OUT=bench/out/impact_n$N${SET:+_${SET//[^A-Za-z0-9]/_}}
 mkdir -p "$OUT"
+BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
+RUN="env LD_LIBRARY_PATH=$BIN $BIN/droplet_sph_run"
 run_case() {
   local name=$1
   shift
-  /usr/bin/time -f "%e" -o "$OUT/$name.time" "$RUN" "$@" --out "$OUT/$name" --threads 1 \
+  /usr/bin/time -f "%e" -o "$OUT/$name.time" $RUN "$@" ${SET:+--set "$SET"} --out "$OUT/$name" --threads 1 \
     > "$OUT/$name.log" 2>&1 || echo "FAILED: $OUT/$name (see $OUT/$name.log)"
 }
-export -f run_case; export RUN OUT
+export -f run_case; export RUN OUT SET
 {
   # Longest first. Each water run ends a little after the maximum spread seen at 50 x 50.
   for a in 50 70 90 100 110 130 145 160 175; do

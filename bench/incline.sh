@@ -6,21 +6,23 @@
 # cos theta_a), beta_c = 30.0 degrees here. bench/incline.py prints, per beta, the liquid's
 # centre-of-mass speed along the wall over the last third of the run. One thread per run,
 # JOBS at a time; about 3 minutes of one core per run at 0.5/30.
+# END=T runs to sim time T instead of the scene's t = 3 (its own folder).
 #   bash bench/incline.sh [JOBS] [DX]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=${1:-$(nproc)}
 DX=${2:-0.5/30}
 BETAS=(${BETAS:-10 20 25 30 35 40 50})
-OUT=bench/out/incline/${DX//\//_}
+END=${END:-}
+OUT=bench/out/incline/${DX//\//_}${END:+_t$END}
 mkdir -p "$OUT"
 BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
 run_beta() {
   local beta=$1 g
   g=$(/usr/bin/python3 -c "import math; b = math.radians($beta); print('[%.6f, %.6f]' % (11.66 * math.sin(b), -11.66 * math.cos(b)))")
   LD_LIBRARY_PATH=$BIN "$BIN/droplet_sph_run" config/scenes/incline.yaml --out "$OUT/beta$beta" --threads 1 \
-    --set resolution.dx="$DX" --set "gravity=$g" > "$OUT/beta$beta.log" 2>&1 || echo "beta $beta: exit $? (see $OUT/beta$beta.log)"
+    --set resolution.dx="$DX" --set "gravity=$g" ${END:+--set time.end=$END} > "$OUT/beta$beta.log" 2>&1 || echo "beta $beta: exit $? (see $OUT/beta$beta.log)"
 }
-export -f run_beta; export OUT BIN DX
+export -f run_beta; export OUT BIN DX END
 printf '%s\n' "${BETAS[@]}" | xargs -P "$JOBS" -I{} bash -c 'run_beta {}'
 /usr/bin/python3 bench/incline.py "$OUT" "${BETAS[@]}"
