@@ -117,9 +117,9 @@ struct WettingProps {
   //  Colour: walls carry Pi from their temporary colour: the part of the interface's stress
   //          band that lies inside the wall is there, so an interface that runs along the wall
   //          within a kernel support of it (a small-angle wedge) keeps its full tension. The
-  //          default of closure line_force (with mirror, whose band ends at the wall, the
-  //          tension near the wall falls to about 0.8 alpha and the drop stalls near 37
-  //          degrees with a one-particle film running ahead: bench/RESULTS.md).
+  //          default of closure line_force (with mirror, which repeats the fluid particle's
+  //          own tensor all the way into the wall, the drop over-spreads at small angles and
+  //          over-lifts at large ones: 30 -> 24.9, 160 -> 173.9 at 0.5/30; bench/RESULTS.md).
   enum class WallStress { Mirror, Zero, Colour } wallStress = WallStress::Mirror;
   // Band scaling (ours, not the paper's; bench/RESULTS.md "Contact-angle range"): the
   // corrected particles' stress is scaled by sin(theta_act) / sin(theta_D), with sin(theta_act)
