@@ -1,10 +1,11 @@
 #!/usr/bin/python3
-"""Plots and a table for bench/impact_sweep.sh: impact_plots.py OUT_DIR
+"""Plots and a table for bench/impact_sweep.sh: impact_plots.py OUT_DIR [PLOT_DIR]
 
 Writes bench/impact_spread.png (max spread vs angle with the two branches of paper eq. 15;
 D/D0 vs 4 mu t / (rho D0^2) up to the maximum, fig. 14), bench/impact_max_spread.png
 (the drops at maximum spread, fig. 13) and bench/impact_glycerin.png (D/D0 and the
-dynamic angle vs t U / D0, figs. 11 and 15); prints a markdown table."""
+dynamic angle vs t U / D0, figs. 11 and 15), or the same names in PLOT_DIR; prints a
+markdown table."""
 import glob
 import json
 import os
@@ -18,7 +19,7 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
 out = sys.argv[1]
-bench = os.path.dirname(os.path.abspath(__file__))
+bench = sys.argv[2] if len(sys.argv) > 2 else os.path.dirname(os.path.abspath(__file__))
 
 
 def load(name):

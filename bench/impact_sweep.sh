@@ -41,4 +41,5 @@ export -f run_case; export RUN OUT SET
     (( a == 70 )) && echo "glycerin config/scenes/impact_glycerin.yaml --set time.end=6e-3"
   done
 } | xargs -P "$JOBS" -I{} bash -c 'run_case {}'
-/usr/bin/python3 bench/impact_plots.py "$OUT"
+# With SET the plots go beside the runs, not over bench/'s (those are the default sweep's).
+/usr/bin/python3 bench/impact_plots.py "$OUT" ${SET:+"$OUT"}
