@@ -48,6 +48,20 @@ TEST(ContactAngle, LineForceHolds150ThatEq12Cannot) {
   EXPECT_NEAR(r.m.at("spread_factor") / exactSpread(r, 150), 1.0, 0.20);
 }
 
+TEST(ContactAngle, LineForceReaches30FromA45DegreeCap) {
+  // The relax60 drop's area as a 45-degree cap (cap_small_angle.yaml at 0.5/30, t = 12)
+  // relaxing to theta_D = 30. The first line-force closure (walls' stress pairs cut to their
+  // normal part) stalled at 37-39 degrees here, with a one-particle film running ahead;
+  // the current one: 31.77 degrees, D/D0 -2.8% (0.5/45: 31.01, -0.4%; bench/RESULTS.md).
+  // Tolerances 3 degrees (the closure's stated range) and 5%.
+  const AngleRun r = run("config/scenes/hard/cap_small_angle.yaml", {{"resolution.dx", "0.5/30"},
+                                                                     {"wetting.closure", "line_force"},
+                                                                     {"wetting.theta_deg", "30"},
+                                                                     {"bodies.0.theta_deg", "45"}});
+  EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 30.0, 3.0);
+  EXPECT_NEAR(r.m.at("spread_factor") / exactSpread(r, 30), 1.0, 0.05);
+}
+
 TEST(ContactAngle, HysteresisAdvancesToThetaAAndStops) {
   // A 90-degree cap with theta_a = 70, theta_r = 40 (cap_hysteresis.yaml at 0.5/30, t = 4):
   // spreads at theta_a and stays there. Measured 68.9 degrees, D/D0 +2.9% of the 70-degree cap.
