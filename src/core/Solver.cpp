@@ -567,7 +567,7 @@ void Solver::computeAccelerations() {
   const bool lineForce = scene_.wetting.model == WettingProps::Model::Corrected &&
                          scene_.wetting.closure == WettingProps::Closure::LineForce;
   const size_t nF = ps_.nFluid;
-  if (lineForce) wallTangentialStress_.assign(nF, Vec2::Zero());
+  if (lineForce) wallTangentialStress_.resize(nF);  // every row writes its own below
   Vec2* __restrict wallTan = lineForce ? wallTangentialStress_.data() : nullptr;
   const Vec2* __restrict wallT = wallTangent_.data();
   // Per particle once rather than per pair: 1/sigma^2 and p/sigma^2.

@@ -26,14 +26,16 @@ std::vector<WallSide> wallSides(const Scene& scene) {
   return out;
 }
 
-int deepestWall(const std::vector<WallSide>& walls, const Vec2& p) {
+int nearestWall(const std::vector<WallSide>& walls, const Vec2& p) {
   int k = -1;
-  double depth = 0.0;
-  for (size_t w = 0; w < walls.size(); ++w) {
-    const double d = -walls[w].height(p);
-    if (d > depth) depth = d, k = static_cast<int>(w);
-  }
+  for (size_t w = 0; w < walls.size(); ++w)
+    if (k < 0 || walls[w].height(p) < walls[k].height(p)) k = static_cast<int>(w);
   return k;
+}
+
+int deepestWall(const std::vector<WallSide>& walls, const Vec2& p) {
+  const int k = nearestWall(walls, p);
+  return k >= 0 && walls[k].height(p) < 0.0 ? k : -1;
 }
 
 std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& scene,
@@ -225,13 +227,6 @@ const ContactLine* nearestLine(const std::vector<ContactLine>& lines, int k, dou
     if (cl.wall == k && (!best || std::abs(cl.s - s) < std::abs(best->s - s))) best = &cl;
   return best;
 }
-// The wall p lies nearest to (least height above it; walls_ is never empty when lines exist).
-int nearestWall(const std::vector<WallSide>& walls, const Vec2& p) {
-  int k = 0;
-  for (size_t w = 1; w < walls.size(); ++w)
-    if (walls[w].height(p) < walls[k].height(p)) k = static_cast<int>(w);
-  return k;
-}
 }  // namespace
 
 void Wetting::update(ParticleSet& ps, double time) {
@@ -356,7 +351,7 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
     const Vec2& t = wallTangential[i];
     if (t.x() == 0.0 && t.y() == 0.0) continue;
     total += t;
-    const int k = nearestWall(walls_, ps.r[i]);
+    const int k = nearestWall(walls_, ps.r[i]);  // a wall exists: i has wall neighbours
     if (const ContactLine* cl = nearestLine(lines_, k, walls_[k].s(ps.r[i]))) {
       force[cl - lines_.data()] -= t;
     } else {

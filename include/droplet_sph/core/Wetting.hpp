@@ -28,6 +28,8 @@ struct WallSide {
   Vec2 at(double s) const { return origin() + s * tangent; }
 };
 std::vector<WallSide> wallSides(const Scene& scene);
+// The wall p lies nearest to, the least height above it (index into walls), -1 if there is none.
+int nearestWall(const std::vector<WallSide>& walls, const Vec2& p);
 // The wall that p lies deepest behind (index into walls), -1 if it is behind none.
 int deepestWall(const std::vector<WallSide>& walls, const Vec2& p);
 
