@@ -343,9 +343,9 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
   if (wp.model != WettingProps::Model::Corrected || wp.closure != WettingProps::Closure::LineForce) return;
   const size_t nl = lines_.size();
   const double support2 = kernel.support() * kernel.support(), alpha = scene_.surfaceTension.alpha;
-  // Young's force at each line, less the interface's traction on the wall there (S_l).
-  std::vector<Vec2> force(nl);
-  for (size_t l = 0; l < nl; ++l) force[l] = alpha * std::cos(lineTheta_[l]) * lines_[l].towardGas;
+  // Per line Young's force and the interface's traction on the wall there (S_l).
+  std::vector<Vec2> young(nl), traction(nl, Vec2::Zero());
+  for (size_t l = 0; l < nl; ++l) young[l] = alpha * std::cos(lineTheta_[l]) * lines_[l].towardGas;
   Vec2 total = Vec2::Zero();
   for (size_t i = 0; i < ps.nFluid; ++i) {
     const Vec2& t = wallTangential[i];
@@ -353,34 +353,40 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
     total += t;
     const int k = nearestWall(walls_, ps.r[i]);  // a wall exists: i has wall neighbours
     if (const ContactLine* cl = nearestLine(lines_, k, walls_[k].s(ps.r[i]))) {
-      force[cl - lines_.data()] -= t;
+      traction[cl - lines_.data()] += t;
     } else {
       ps.a[i] -= t / ps.m[i];
       total -= t;
     }
   }
-  // Per line the normalisation sum_j m_j W(|r_j - x_l|), ghosts included.
-  std::vector<double> massW(nl, 0.0);
+  // Per line the normalisations sum_j m_j W_j and sum_j V_j W_j (W_j = W(|r_j - x_l|),
+  // V_j = m_j / rho0 of j's phase), ghosts included.
+  auto volume = [&](size_t i) { return ps.m[i] / scene_.phases[ps.phase[i]].rho0; };
+  std::vector<double> massW(nl, 0.0), volumeW(nl, 0.0);
   auto visit = [&](size_t i) {
     for (size_t l = 0; l < nl; ++l) {
       const double d2 = (ps.r[i] - lines_[l].point).squaredNorm();
-      if (d2 < support2) massW[l] += ps.m[i] * kernel.W(std::sqrt(d2));
+      if (d2 >= support2) continue;
+      const double W = kernel.W(std::sqrt(d2));
+      massW[l] += ps.m[i] * W;
+      volumeW[l] += volume(i) * W;
     }
   };
   for (size_t i = 0; i < ps.nFluid; ++i) visit(i);
   for (size_t i = ps.ghostBegin(); i < ps.size(); ++i) visit(i);
-  // The line forces: an acceleration that depends only on the distance to the line's point.
-  std::vector<Vec2> accel(nl, Vec2::Zero());  // F_l / sum_j m_j W_j
+  // Young's force as an acceleration, the traction as a force density: both depend only on
+  // the distance to the line's point.
+  std::vector<Vec2> accel(nl, Vec2::Zero()), density(nl, Vec2::Zero());
   for (size_t l = 0; l < nl; ++l)
-    if (massW[l] > 0.0) accel[l] = force[l] / massW[l];
+    if (massW[l] > 0.0) accel[l] = young[l] / massW[l], density[l] = traction[l] / volumeW[l];
   for (size_t i = 0; i < ps.nFluid; ++i) {
-    Vec2 a = Vec2::Zero();
+    Vec2 f = Vec2::Zero();
     for (size_t l = 0; l < nl; ++l) {
       const double d2 = (ps.r[i] - lines_[l].point).squaredNorm();
-      if (d2 < support2) a += kernel.W(std::sqrt(d2)) * accel[l];
+      if (d2 < support2) f += kernel.W(std::sqrt(d2)) * (ps.m[i] * accel[l] - volume(i) * density[l]);
     }
-    ps.a[i] += a;
-    total += ps.m[i] * a;
+    ps.a[i] += f / ps.m[i];
+    total += f;
   }
   wallReaction_ = -total;
 }

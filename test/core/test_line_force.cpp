@@ -51,6 +51,27 @@ TEST(LineForce, WallTakesAlphaCosThetaDAtEachLine) {
   EXPECT_EQ(eq12.wetting().wallReaction(), Vec2(Vec2::Zero()));
 }
 
+TEST(LineForce, TractionIsTakenBackByVolumeWhateverTheDensities) {
+  // At theta_D = 90 Young's force is zero and the closure only takes the interface's traction
+  // S_l back. The stress pairs that make S_l depend on the particles' volumes, not on their
+  // densities, so the take-back must not either: a gas 1000 times lighter (the same lattice,
+  // the same P0 = rho0 c0^2 / gamma and background, at rest) must see the same force on every
+  // particle.
+  // With mass weights the gas near the line would give back 1/1000 of its share and keep its
+  // stress-pair force (the glycerin blow-up of commit 943a538). Tolerance: round-off of forces
+  // of order alpha / dx, relative 1e-9.
+  Solver a(capScene(90, 60)), b(capScene(90, 60, {{"phases.gas.rho0", "0.001"}, {"phases.gas.c0", "632.45553203367587"}}));
+  const ParticleSet &pa = a.particles(), &pb = b.particles();
+  ASSERT_EQ(pa.nFluid, pb.nFluid);
+  ASSERT_FALSE(a.wetting().contactLines().empty());
+  double scale = 0.0;
+  for (size_t i = 0; i < pa.nFluid; ++i) scale = std::max(scale, (pa.m[i] * pa.a[i]).norm());
+  for (size_t i = 0; i < pa.nFluid; ++i) {
+    ASSERT_EQ(pa.id[i], pb.id[i]);
+    EXPECT_LT((pa.m[i] * pa.a[i] - pb.m[i] * pb.a[i]).norm(), 1e-9 * scale) << "particle " << pa.id[i] << " phase " << pa.phase[i];
+  }
+}
+
 TEST(LineForce, FullDropLinesCancel) {
   // A full cap (no symmetry plane): two lines whose forces are equal and opposite, so the
   // line forces add no momentum to the fluid (to round-off).

@@ -118,13 +118,20 @@ public:
   // the interface's tension near the wall); wallTangential[i] is the wall-parallel part of
   // fluid particle i's. At each contact line l that part, summed over the fluid nearest to l
   // (S_l: the interface's traction on the wall at l), is taken back and the solid's own line
-  // force put in its place: F_l = alpha cos(theta_l) t_gas - S_l, spread over the fluid near
-  // the triple point x_l with the kernel and the mass, a_i += F_l W(|r_i - x_l|) / sum_j m_j W(|r_j - x_l|)
-  // (ghosts in the sum, so that a line near a symmetry plane or periodic side shares its
-  // force with its image). The walls' net wall-parallel surface force at l is then exactly
-  // alpha cos(theta_l) toward the gas. A fluid particle whose nearest wall has no line loses
-  // its wall-parallel part on the spot (no line, no wall-parallel surface force). Call after
-  // the accelerations; the walls take the reaction (wallReaction).
+  // force put in its place, both spread over the fluid near the triple point x_l with the
+  // kernel: Young's force alpha cos(theta_l) t_gas by mass,
+  //   a_i += alpha cos(theta_l) t_gas W(|r_i - x_l|) / sum_j m_j W(|r_j - x_l|),
+  // and the traction by volume (V = m / rho0 of the phase), as the stress pairs put it there,
+  //   f_i -= S_l V_i W(|r_i - x_l|) / sum_j V_j W(|r_j - x_l|),
+  // so that at a density ratio of 1000 a gas particle gives back its own share of S_l rather
+  // than almost none (with the mass weights it kept its stress-pair force, an acceleration
+  // 1000 times the liquid's, and a gas particle trapped at the wall under the glycerin drop
+  // was driven into the floor). With equal rho0 the two weights are the same. Ghosts are in
+  // the sums, so that a line near a symmetry plane or periodic side shares its force with its
+  // image. The walls' net wall-parallel surface force at l is then exactly alpha cos(theta_l)
+  // toward the gas. A fluid particle whose nearest wall has no line loses its wall-parallel
+  // part on the spot (no line, no wall-parallel surface force). Call after the accelerations;
+  // the walls take the reaction (wallReaction).
   void applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::vector<Vec2>& wallTangential);
   // Per contact line (as contactLines()): the theta_D applied there, radians. Under the
   // hysteresis laws the line force is a static friction: F_l = F_0 - k (u_l - u_0) with u the
