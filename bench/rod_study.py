@@ -1,6 +1,8 @@
 """Table of bench/rod_study.sh: the rod's mode-2 period and damping rate, read from the
-liquid's quadrupole moment (summary.json `period`, `damping_rate`), against the inviscid
-period and the weak-damping viscous theory (Analysis.hpp: dropModeDamping, dampedPeriod).
+liquid's quadrupole moment (summary.json `period`, `damping_rate`), against the exact linear
+theory of two viscous fluids (`period_viscous_theory`, `damping_rate_theory`: Analysis.hpp
+dropModeExact), the irrotational weak-damping estimate (`period_irrotational_theory`:
+dropModeDamping, dampedPeriod) and the inviscid period.
     python3 bench/rod_study.py bench/out/rod_study
 """
 import json
@@ -16,15 +18,15 @@ for name in os.listdir(out):
     if m and os.path.exists(p):
         rows.append((m.group(1) is not None, float(m.group(2)), int(m.group(3)), json.load(open(p))))
 rows.sort(key=lambda r: (r[0], -r[1], r[2]))
-print("| drop | mu | N | fluid particles | dt | period | viscous theory | period / theory - 1 | "
-      "period / inviscid - 1 | damping rate | theory | extrema | wall s |")
-print("|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+print("| drop | mu | N | fluid particles | dt | period | exact linear theory | period / theory - 1 | "
+      "irrotational theory | period / irrotational - 1 | damping rate | theory | extrema | wall s |")
+print("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
 for full, mu, n, s in rows:
-    T, Tv, T0 = s.get("period"), s.get("period_viscous_theory"), s.get("period_exact")
+    T, Tv, Ti = s.get("period"), s.get("period_viscous_theory"), s.get("period_irrotational_theory")
     ok = isinstance(T, (int, float)) and T > 0
-    print("| %s | %g | %d | %d | %.2g | %s | %.4f | %s | %s | %s | %.2f | %d | %.0f |" % (
+    print("| %s | %g | %d | %d | %.2g | %s | %.4f | %s | %.4f | %s | %s | %.2f | %d | %.0f |" % (
         "full, 1 x 1" if full else "quarter", mu, n, s["particles"], s["last_dt"],
         "%.4f" % T if ok else "none", Tv, "%+.1f%%" % (100 * (T / Tv - 1)) if ok else "",
-        "%+.1f%%" % (100 * (T / T0 - 1)) if ok else "",
+        Ti, "%+.1f%%" % (100 * (T / Ti - 1)) if ok else "",
         "%.2f" % s["damping_rate"] if ok else "", s["damping_rate_theory"],
         s.get("oscillation_extrema", 0), s["wall_time_s"]))

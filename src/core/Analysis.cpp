@@ -1,5 +1,6 @@
 #include "droplet_sph/core/Analysis.hpp"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -69,6 +70,106 @@ double dropModeDamping(int n, double muIn, double muOut, double rhoIn, double rh
 double dampedPeriod(double omega0, double gamma) {
   if (gamma >= omega0) return std::numeric_limits<double>::infinity();
   return 2 * kPi / std::sqrt(omega0 * omega0 - gamma * gamma);
+}
+
+namespace {
+
+using Complex = std::complex<double>;
+
+// Modified Bessel functions of integer order n and complex z (Re z > 0), scaled by exp(-z)
+// (I) and exp(z) (K) so that a large |z| cannot overflow (only ratios of them are used), by the
+// trapezoidal rule on their integral forms, which converges geometrically for these periodic
+// or rapidly decaying analytic integrands:
+//   I_n(z) exp(-z) = (1/pi) int_0^pi exp(z (cos t - 1)) cos(n t) dt,
+//   K_n(z) exp(z) = int_0^inf exp(-z (cosh t - 1)) cosh(n t) dt.
+Complex scaledBesselI(int n, Complex z) {
+  const int m = 64 + 2 * static_cast<int>(std::abs(z));
+  Complex sum = 0.5 * (1.0 + std::exp(-2.0 * z) * std::cos(n * kPi));
+  for (int k = 1; k < m; ++k) {
+    const double t = kPi * k / m;
+    sum += std::exp(z * (std::cos(t) - 1.0)) * std::cos(n * t);
+  }
+  return sum / static_cast<double>(m);
+}
+
+Complex scaledBesselK(int n, Complex z) {
+  // Up to where the integrand is below exp(-50) of its start (cosh(n t) < exp(n t)).
+  const double step = 0.02, end = std::acosh(1.0 + (50.0 + n * 10.0) / z.real());
+  Complex sum = 0.5;
+  for (double t = step; t < end + step; t += step) sum += std::exp(-z * (std::cosh(t) - 1.0)) * std::cosh(n * t);
+  return sum * step;
+}
+
+// A function and its first two derivatives at z, all with the same scale (the second from
+// Bessel's modified equation z^2 w'' + z w' - (z^2 + n^2) w = 0).
+struct Bessel3 {
+  Complex w, d1, d2;
+};
+Bessel3 withDerivatives(int n, Complex z, bool inner) {
+  Bessel3 b;
+  if (inner) {
+    b.w = scaledBesselI(n, z);
+    b.d1 = 0.5 * (scaledBesselI(n - 1, z) + scaledBesselI(n + 1, z));
+  } else {
+    b.w = scaledBesselK(n, z);
+    b.d1 = -0.5 * (scaledBesselK(n - 1, z) + scaledBesselK(n + 1, z));
+  }
+  b.d2 = ((z * z + double(n * n)) * b.w - z * b.d1) / (z * z);
+  return b;
+}
+
+// The 5 x 5 system of dropModeExact for (A, B, C, D, eta): phi = A r^n, psi = B I_n(q_in r)
+// inside, phi = C r^-n, psi = D K_n(q_out r) outside, each column scaled by its function's
+// value at R so that the entries stay of order one (the scale is analytic in s: the
+// determinant keeps its zeros and stays smooth for the secant iteration).
+Complex modeDeterminant(Complex s, int n, double alpha, double rhoIn, double muIn, double rhoOut, double muOut,
+                        double R) {
+  Eigen::Matrix<Complex, 5, 5> M = Eigen::Matrix<Complex, 5, 5>::Zero();
+  const Complex I(0.0, 1.0);
+  const double nn = n;
+  for (int side = 0; side < 2; ++side) {
+    const bool inner = side == 0;
+    const double rho = inner ? rhoIn : rhoOut, mu = inner ? muIn : muOut, sign = inner ? 1.0 : -1.0;
+    // phi and its r-derivatives at R over phi(R); psi likewise.
+    const double p1 = inner ? nn / R : -nn / R, p2 = inner ? nn * (nn - 1) / (R * R) : nn * (nn + 1) / (R * R);
+    const Complex q = std::sqrt(s * rho / mu);
+    const Bessel3 b = withDerivatives(n, q * R, inner);
+    const Complex f1 = q * b.d1 / b.w, f2 = q * q * b.d2 / b.w;
+    // Rows: u_r, u_theta, tau_r_theta, sigma_rr (each inner minus outer), then kinematics.
+    const Complex ur[2] = {p1, I * nn / R}, ut[2] = {I * nn / R, -f1};
+    const Complex durdr[2] = {p2, I * nn * (f1 / R - 1.0 / (R * R))};
+    const Complex tau[2] = {mu * 2.0 * I * nn * (p1 / R - 1.0 / (R * R)), mu * (-f2 + f1 / R - nn * nn / (R * R))};
+    const Complex srr[2] = {rho * s + 2.0 * mu * durdr[0], 2.0 * mu * durdr[1]};  // -p = rho s phi
+    for (int k = 0; k < 2; ++k) {
+      const int c = 2 * side + k;
+      M(0, c) = sign * ur[k];
+      M(1, c) = sign * ut[k];
+      M(2, c) = sign * tau[k];
+      M(3, c) = sign * srr[k];
+      if (inner) M(4, c) = ur[k];  // the interface moves with the inner fluid: s eta = u_r
+    }
+  }
+  M(3, 4) = alpha * (nn * nn - 1) / (R * R);
+  M(4, 4) = -s;
+  return M.determinant();
+}
+
+}  // namespace
+
+std::complex<double> dropModeExact(int n, double alpha, double rhoIn, double muIn, double rhoOut, double muOut,
+                                   double R) {
+  const double w0 = dropModeOmega0(n, alpha, rhoIn, rhoOut, R);
+  auto f = [&](Complex s) { return modeDeterminant(s, n, alpha, rhoIn, muIn, rhoOut, muOut, R); };
+  Complex s0(-dropModeDamping(n, muIn, muOut, rhoIn, rhoOut, R), w0), s1 = s0 * 0.98;
+  Complex f0 = f(s0), f1 = f(s1);
+  for (int it = 0; it < 60; ++it) {  // secant iteration
+    if (f1 == f0) break;
+    const Complex s2 = s1 - f1 * (s1 - s0) / (f1 - f0);
+    s0 = s1, f0 = f1, s1 = s2, f1 = f(s1);
+    if (std::abs(s1 - s0) < 1e-12 * w0) return s1;
+  }
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  return {nan, nan};
 }
 
 Cap exactCap(double area, double theta) {
@@ -255,18 +356,23 @@ std::vector<std::pair<std::string, double>> caseMetrics(const Scene& scene,
     }
     const double w0 = dropModeOmega0(2, alpha, in.rho0, out.rho0, R);
     const double gamma = dropModeDamping(2, in.mu, out.mu, in.rho0, out.rho0, R);
+    const bool viscous = in.mu > 0.0 && out.mu > 0.0;
+    const std::complex<double> exact = viscous ? dropModeExact(2, alpha, in.rho0, in.mu, out.rho0, out.mu, R)
+                                               : std::complex<double>(-gamma, std::sqrt(w0 * w0 - gamma * gamma));
     const double window = 0.15 * 2 * kPi / w0, start = scene.velocityField.atTime;
     const Oscillation mode = analyseOscillation(t, shape, start, window);
     const Oscillation com = analyseOscillation(t, xc, start, window);
     const Oscillation axis = analyseOscillation(t, ax, start, window);
     m.push_back({"period", mode.period});
     m.push_back({"period_exact", 2 * kPi / w0});  // inviscid mode 2
-    m.push_back({"period_viscous_theory", dampedPeriod(w0, gamma)});
+    m.push_back({"period_viscous_theory", 2 * kPi / exact.imag()});  // dropModeExact
+    m.push_back({"period_irrotational_theory", dampedPeriod(w0, gamma)});
     m.push_back({"period_centre_of_mass", com.period});
     m.push_back({"period_semi_axis", axis.period});
     m.push_back({"oscillation_extrema", mode.extrema});
     m.push_back({"damping_rate", mode.dampingRate});
-    m.push_back({"damping_rate_theory", gamma});
+    m.push_back({"damping_rate_theory", -exact.real()});
+    m.push_back({"damping_rate_irrotational_theory", gamma});
     m.push_back({"amplitude", com.amplitude});
     m.push_back({"amplitude_half_range", com.halfRange});
     m.push_back({"amplitude_semi_axis", axis.amplitude});

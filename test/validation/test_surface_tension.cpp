@@ -98,8 +98,14 @@ TEST(SurfaceTension, OscillatingRodPeriod) {
             << m["damping_rate_theory"] << ")\n";
   EXPECT_NEAR(m["period_exact"], 0.2945, 1e-4);  // 2 pi / sqrt(6 alpha / (2 R^3))
   ASSERT_GE(m["oscillation_extrema"], 3);         // a full period was seen
-  // Issue 3: within 10% of the viscous-corrected mode-2 period (Analysis.hpp documents it).
-  EXPECT_LT(std::abs(m["period"] / m["period_viscous_theory"] - 1), 0.10);
+  // Against the exact linear theory of two viscous fluids (Analysis.hpp dropModeExact: 0.3680
+  // at mu 0.05; the irrotational estimate, 0.3482, leaves out the interface's boundary layer).
+  // Measured 0.3635 (-1.2%); bench/rod_study.sh gives -0.6 to -5.5% over mu 0.01-0.05 and
+  // N = 30-120, and the box's no-slip walls, which the theory does not have, lengthen it by
+  // about 1%: 4% allowed. The damping rate: measured 6.57 against 5.52 (+19%; the box walls
+  // and the particles' own dissipation add to it, 6.3-7.1 in the study): 30% allowed.
+  EXPECT_LT(std::abs(m["period"] / m["period_viscous_theory"] - 1), 0.04);
+  EXPECT_LT(std::abs(m["damping_rate"] / m["damping_rate_theory"] - 1), 0.30);
   EXPECT_GT(m["amplitude"], 0.004);  // the drop was really set oscillating (paper: 0.012)
 }
 
