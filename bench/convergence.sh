@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Convergence study (issue 4; paper figs. 16-19; not run in CI): relax60 with the corrected
 # model on a no-slip wall at dx = 0.5/45, 0.5/65, 0.5/85, 0.5/105 (or the resolutions
-# given), one thread per run, JOBS runs at a time. Prints final angle, D/D0 and wall shear
+# given), one thread per run, JOBS runs at a time (bench/sweep.py; RESUME=1 keeps the runs a
+# cut sweep finished). Prints final angle, D/D0 and wall shear
 # against dx, and bench/convergence.png. About 2, 8, 15 and 35 minutes per run on this
 # machine's cores (one core each).
 # SET="key=value ..." adds scene overrides (its own folder); BACKGROUND=scaled sets both
@@ -18,19 +19,15 @@ TAG="${SET:-}${BACKGROUND:+ bg$BACKGROUND}"
 OUT=bench/out/convergence${TAG:+_${TAG//[^A-Za-z0-9]/_}}
 mkdir -p "$OUT"
 BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
-run_n() {
-  local n=$1 sets=(--set resolution.dx=0.5/$1 --set output.frame_interval=1.0)
-  for kv in ${SET:-}; do sets+=(--set "$kv"); done
+for n in $(printf '%s\n' "${NS[@]}" | sort -nr); do  # longest first
+  bg=""
   if [[ ${BACKGROUND:-} == scaled ]]; then
-    local pb
     pb=$(bash bench/scaled_background.sh "$n")
-    sets+=(--set phases.liquid.background=$pb --set phases.gas.background=$pb)
+    bg="phases.liquid.background=$pb phases.gas.background=$pb"
   fi
-  LD_LIBRARY_PATH=$BIN "$BIN/droplet_sph_run" config/scenes/relax60.yaml --out "$OUT/n$n" --threads 1 "${sets[@]}" \
-    > "$OUT/n$n.log" 2>&1 || echo "FAILED: n$n"
-}
-export -f run_n; export OUT BIN SET BACKGROUND
-printf '%s\n' "${NS[@]}" | xargs -P "$JOBS" -I{} bash -c 'run_n {}' 
+  echo "n$n config/scenes/relax60.yaml resolution.dx=0.5/$n output.frame_interval=1.0 ${SET:-} $bg"
+done | LD_LIBRARY_PATH=$BIN /usr/bin/python3 bench/sweep.py --out "$OUT" --cases - --runner "$BIN/droplet_sph_run" \
+  --workers "$JOBS" $([[ ${RESUME:-} == 1 ]] || echo --fresh) || echo "convergence: some runs did not finish (see $OUT/n*.log)"
 /usr/bin/python3 bench/convergence_plots.py "$OUT" "${NS[@]}"
 /usr/bin/python3 - "$OUT" "${NS[@]}" <<'PY'
 import json, os, sys

@@ -5,7 +5,8 @@
 # 0.5/30). The exact onset in 2D: (rho_l - rho_g) g0 A sin(beta_c) = alpha (cos theta_r -
 # cos theta_a), beta_c = 30.0 degrees here. bench/incline.py prints, per beta, the liquid's
 # centre-of-mass speed along the wall over the last third of the run. One thread per run,
-# JOBS at a time; about 3 minutes of one core per run at 0.5/30.
+# JOBS at a time (bench/sweep.py; RESUME=1 keeps the runs a cut sweep finished); about 3
+# minutes of one core per run at 0.5/30.
 # END=T runs to sim time T instead of the scene's t = 3 (its own folder).
 #   bash bench/incline.sh [JOBS] [DX]
 set -euo pipefail
@@ -17,12 +18,10 @@ END=${END:-}
 OUT=bench/out/incline/${DX//\//_}${END:+_t$END}
 mkdir -p "$OUT"
 BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
-run_beta() {
-  local beta=$1 g
-  g=$(/usr/bin/python3 -c "import math; b = math.radians($beta); print('[%.6f, %.6f]' % (11.66 * math.sin(b), -11.66 * math.cos(b)))")
-  LD_LIBRARY_PATH=$BIN "$BIN/droplet_sph_run" config/scenes/incline.yaml --out "$OUT/beta$beta" --threads 1 \
-    --set resolution.dx="$DX" --set "gravity=$g" ${END:+--set time.end=$END} > "$OUT/beta$beta.log" 2>&1 || echo "beta $beta: exit $? (see $OUT/beta$beta.log)"
-}
-export -f run_beta; export OUT BIN DX END
-printf '%s\n' "${BETAS[@]}" | xargs -P "$JOBS" -I{} bash -c 'run_beta {}'
+for beta in "${BETAS[@]}"; do
+  /usr/bin/python3 -c "import math; b = math.radians($beta)
+print(\"beta$beta config/scenes/incline.yaml 'gravity=[%.6f, %.6f]'\" % (11.66 * math.sin(b), -11.66 * math.cos(b)))"
+done | LD_LIBRARY_PATH=$BIN /usr/bin/python3 bench/sweep.py --out "$OUT" --cases - --runner "$BIN/droplet_sph_run" \
+  --workers "$JOBS" --set resolution.dx="$DX" ${END:+--set time.end=$END} $([[ ${RESUME:-} == 1 ]] || echo --fresh) \
+  || echo "incline: some runs did not finish (see $OUT/beta*.log)"
 /usr/bin/python3 bench/incline.py "$OUT" "${BETAS[@]}"

@@ -2,7 +2,8 @@
 # The oscillating rod (paper 4.1) against viscosity and resolution (issue 13 item 5): the
 # quarter drop of config/scenes/rod.yaml at mu = MUS (both phases; default 0.05 0.02 0.01)
 # and N = NS particles per 0.5 (default 30 60 120), plus the same drop modelled whole in the
-# 1 x 1 box at N = 30 (FULL=0 skips it). One thread per run, JOBS at a time; the time step
+# 1 x 1 box at N = 30 (FULL=0 skips it). One thread per run, JOBS at a time (bench/sweep.py;
+# RESUME=1 keeps the runs a cut sweep finished); the time step
 # follows the capillary limit (the scene's dt 1e-4 is used only where it is stable). About
 # 25 minutes on 2 cores. bench/rod_study.py prints the table for bench/RESULTS.md: period and
 # damping rate (from the liquid's quadrupole moment) against the viscous theory.
@@ -24,24 +25,17 @@ background() {  # the override for N particles per 0.5
   pb=$(bash bench/scaled_background.sh "$1")
   echo "phases.liquid.background=$pb phases.gas.background=$pb"
 }
-run_case() {  # name, then scene overrides
-  local name=$1; shift
-  local sets=()
-  for kv in "$@"; do sets+=(--set "$kv"); done
-  LD_LIBRARY_PATH=$BIN "$BIN/droplet_sph_run" config/scenes/rod.yaml --out "$OUT/$name" \
-    --threads 1 --set output.frame_interval=0.5 "${sets[@]}" > "$OUT/$name.log" 2>&1 \
-    || echo "$name: exit $? (see $OUT/$name.log)"
-}
-export -f run_case; export OUT BIN
 {
   for n in $(printf '%s\n' "${NS[@]}" | sort -nr); do for mu in "${MUS[@]}"; do  # longest first
-    echo "mu${mu}_n$n phases.liquid.mu=$mu phases.gas.mu=$mu resolution.dx=0.5/$n $(background "$n")"
+    echo "mu${mu}_n$n config/scenes/rod.yaml phases.liquid.mu=$mu phases.gas.mu=$mu resolution.dx=0.5/$n $(background "$n")"
   done; done
   if [[ ${FULL:-1} == 1 ]]; then for mu in "${MUS[@]}"; do
-    echo "full_mu${mu}_n30 phases.liquid.mu=$mu phases.gas.mu=$mu domain.xmax=1 domain.ymax=1 $(background 30)" \
-      "boundaries.left=no_slip boundaries.bottom=no_slip" \
+    echo "full_mu${mu}_n30 config/scenes/rod.yaml phases.liquid.mu=$mu phases.gas.mu=$mu domain.xmax=1 domain.ymax=1" \
+      "$(background 30) boundaries.left=no_slip boundaries.bottom=no_slip" \
       "'bodies=[{shape: circle, phase: liquid, center: [0.5, 0.5], radius: 0.1875}]'" \
       "'velocity_field.center=[0.5, 0.5]'"
   done; fi
-} | xargs -P "$JOBS" -L1 bash -c 'run_case "$@"' _
+} | LD_LIBRARY_PATH=$BIN /usr/bin/python3 bench/sweep.py --out "$OUT" --cases - --runner "$BIN/droplet_sph_run" \
+  --workers "$JOBS" --set output.frame_interval=0.5 $([[ ${RESUME:-} == 1 ]] || echo --fresh) \
+  || echo "rod_study: some runs did not finish (see $OUT/*.log)"
 /usr/bin/python3 bench/rod_study.py "$OUT"

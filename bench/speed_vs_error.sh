@@ -8,7 +8,8 @@
 #   relax60_3p the same with three_phase (Young 60 degrees)
 #   impact90   water impact at 90 degrees (impact_water.yaml), 35, 50, 70 across: max D/D0 vs
 #              eq. 15 (the h* > delta branch: in 2D h* > delta, method.md 5)
-# One thread per run, JOBS runs at a time (default 2, the cores here: every run then has one
+# One thread per run, JOBS runs at a time (bench/sweep.py; RESUME=1 keeps the runs a cut
+# sweep finished; default 2, the cores here: every run then has one
 # core and shares the memory bus with one other, the same for all). About 12 minutes on 2 cores.
 # Writes bench/speed_vs_error.csv and bench/speed_vs_error.png, prints the table for
 # bench/RESULTS.md.
@@ -19,27 +20,22 @@ JOBS=${1:-2}
 OUT=bench/out/speed_vs_error
 mkdir -p "$OUT"
 BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
-run_case() {
-  local name=$1
-  shift
-  LD_LIBRARY_PATH=$BIN "$BIN/droplet_sph_run" "$@" --out "$OUT/$name" --threads 1 \
-    --set output.frames=false > "$OUT/$name.log" 2>&1 || echo "$name: exit $? (see $OUT/$name.log)"
-}
-export -f run_case; export OUT BIN
 {
   for k in "quintic 1.0" "wendland_c2 1.3"; do
     set -- $k
-    kern="--set resolution.kernel=$1 --set resolution.h_over_dx=$2"
+    kern="resolution.kernel=$1 resolution.h_over_dx=$2"
     # Longest first, so that the two job slots stay busy to the end.
     for n in 65 45 30; do
-      echo "relax60_$1_$n config/scenes/relax60.yaml --set resolution.dx=0.5/$n $kern"
-      echo "relax60_3p_$1_$n config/scenes/relax60.yaml --set wetting.model=three_phase --set resolution.dx=0.5/$n $kern"
+      echo "relax60_$1_$n config/scenes/relax60.yaml resolution.dx=0.5/$n $kern"
+      echo "relax60_3p_$1_$n config/scenes/relax60.yaml wetting.model=three_phase resolution.dx=0.5/$n $kern"
     done
     for n in 70 50 35; do
-      echo "impact90_$1_$n config/scenes/impact_water.yaml --set wetting.theta_deg=90 --set time.end=1.4e-3 --set resolution.dx=1125e-6/$n $kern"
+      echo "impact90_$1_$n config/scenes/impact_water.yaml wetting.theta_deg=90 time.end=1.4e-3 resolution.dx=1125e-6/$n $kern"
     done
-    for n in 45 30 20; do echo "rod_$1_$n config/scenes/rod.yaml --set resolution.dx=0.5/$n $kern"; done
-    for n in 60 40 30; do echo "laplace_$1_$n config/scenes/laplace.yaml --set resolution.dx=1/$n $kern"; done
+    for n in 45 30 20; do echo "rod_$1_$n config/scenes/rod.yaml resolution.dx=0.5/$n $kern"; done
+    for n in 60 40 30; do echo "laplace_$1_$n config/scenes/laplace.yaml resolution.dx=1/$n $kern"; done
   done
-} | xargs -P "$JOBS" -I{} bash -c 'run_case {}'
+} | LD_LIBRARY_PATH=$BIN /usr/bin/python3 bench/sweep.py --out "$OUT" --cases - --runner "$BIN/droplet_sph_run" \
+  --workers "$JOBS" --set output.frames=false $([[ ${RESUME:-} == 1 ]] || echo --fresh) \
+  || echo "speed_vs_error: some runs did not finish (see $OUT/*.log)"
 /usr/bin/python3 bench/speed_vs_error.py "$OUT"

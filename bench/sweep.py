@@ -13,9 +13,16 @@ so a cut sweep resumes where it stopped. Writes OUT/summary.csv (one row per run
 OUT/summary.png (the first metric against the first grid key), with a progress line;
 --fresh reruns everything (after a code change a finished folder is stale).
 
+Runs that are not a grid come as a case list (`--cases FILE`, `-` for stdin): one run per
+line, `NAME SCENE [KEY=VALUE ...]` in shell quoting (a value with spaces in quotes), run in
+OUT/NAME, in the order given (put the longest first); --set adds to each. The bench/ shell
+studies write such a list and hand it to this script.
+
     /usr/bin/python3 bench/sweep.py --out bench/out/sweep --scene config/scenes/relax60.yaml \\
         --grid wetting.theta_deg=45,60,90 --grid resolution.dx=0.5/30,0.5/45 [--workers 2]
         [--set KEY=VALUE ...] [--name 'theta{wetting.theta_deg}'] [--metric contact_angle_fit_deg]
+    printf '%s\n' "n45 config/scenes/relax60.yaml resolution.dx=0.5/45" | \
+        /usr/bin/python3 bench/sweep.py --out bench/out/sweep --cases -
 """
 import argparse
 import csv
@@ -23,6 +30,7 @@ import itertools
 import json
 import os
 import re
+import shlex
 import subprocess
 import sys
 import time
@@ -65,6 +73,19 @@ def folder_name(template, scene, combo):
     return re.sub(r"[^A-Za-z0-9_.=-]", "_", "__".join(parts))
 
 
+def split_top(text, sep):
+    """text split at each sep outside brackets and braces (a YAML value such as [0, -9.8])."""
+    parts, depth, cur = [], 0, ""
+    for ch in text:
+        depth += ch in "[{" and 1 or ch in "]}" and -1 or 0
+        if ch == sep and depth == 0:
+            parts.append(cur)
+            cur = ""
+        else:
+            cur += ch
+    return parts + [cur]
+
+
 def parse_grid(items):
     """--grid KEY=V1,V2,... or linked keys K1:K2=a1:b1,a2:b2 (one axis of the cross product
     whose runs set both keys together): a list of (keys, [value tuples])."""
@@ -72,11 +93,25 @@ def parse_grid(items):
     for g in items:
         key, _, values = g.partition("=")
         keys = key.split(":")
-        tuples = [tuple(v.split(":")) for v in values.split(",")] if values else []
+        tuples = [tuple(split_top(v, ":")) for v in split_top(values, ",")] if values else []
         if not key or not values or any(not k for k in keys) or any(len(t) != len(keys) for t in tuples):
             sys.exit("sweep: --grid %r: give KEY=V1,V2,... or K1:K2=A1:B1,A2:B2,..." % g)
         grid.append((keys, tuples))
     return grid
+
+
+def parse_cases(path):
+    """--cases: (name, scene, [KEY=VALUE ...]) per non-empty line, # starts a comment."""
+    cases = []
+    with (sys.stdin if path == "-" else open(path)) as f:
+        for n, line in enumerate(f, 1):
+            words = shlex.split(line, comments=True)
+            if not words:
+                continue
+            if len(words) < 2 or any("=" not in w for w in words[2:]):
+                sys.exit("sweep: --cases line %d %r: give NAME SCENE [KEY=VALUE ...]" % (n, line.strip()))
+            cases.append((words[0], words[1], words[2:]))
+    return cases
 
 
 def grid_keys(grid):
@@ -91,8 +126,6 @@ def plot(rows, grid, metric, path):
 
     keys = grid_keys(grid)
     fig, ax = plt.subplots(figsize=(7, 4.5))
-    if not keys:
-        return
     first, rest = keys[0], keys[1:]
     groups = {}
     for r in rows:
@@ -117,7 +150,8 @@ def plot(rows, grid, metric, path):
 def main():
     ap = argparse.ArgumentParser(description="A grid of droplet_sph_run overrides on Dask distributed.")
     ap.add_argument("--out", required=True)
-    ap.add_argument("--scene", action="append", required=True)
+    ap.add_argument("--scene", action="append", default=[])
+    ap.add_argument("--cases", default="", help="a case list: NAME SCENE [KEY=VALUE ...] per line ('-': stdin)")
     ap.add_argument("--grid", action="append", default=[])
     ap.add_argument("--set", action="append", default=[], help="a fixed override for every run")
     ap.add_argument("--name", default="", help="folder name template, e.g. 'theta{wetting.theta_deg}'")
@@ -135,17 +169,23 @@ def main():
         sys.exit("sweep: no runner at %s: build first (bash scripts/build.sh)" % a.runner)
     if a.workers < 1:
         sys.exit("sweep: --workers = %d: allowed 1 or more" % a.workers)
+    if bool(a.scene) == bool(a.cases) or (a.cases and a.grid):
+        sys.exit("sweep: give --scene (with --grid) or --cases, not both")
     grid = parse_grid(a.grid)
     out = os.path.abspath(a.out)
     os.makedirs(out, exist_ok=True)
     tasks = []
+    for name, scene, sets in parse_cases(a.cases) if a.cases else []:
+        if not re.fullmatch(r"[A-Za-z0-9_.=-]+", name):
+            sys.exit("sweep: case name %r: letters, digits and _ . = - only" % name)
+        tasks.append((os.path.abspath(scene), {}, list(a.set) + sets, os.path.join(out, name)))
     for scene in a.scene:
         for values in itertools.product(*[vals for _, vals in grid]):
             combo = {k: v for (keys, _), tup in zip(grid, values) for k, v in zip(keys, tup)}
             sets = list(a.set) + ["%s=%s" % kv for kv in combo.items()]
             tasks.append((os.path.abspath(scene), combo, sets, os.path.join(out, folder_name(a.name, scene, combo))))
     if len({t[3] for t in tasks}) != len(tasks):
-        sys.exit("sweep: --name %r gives two runs the same folder" % a.name)
+        sys.exit("sweep: two runs have the same folder (--name %r or a case name twice)" % a.name)
 
     start = time.time()
     import logging
@@ -155,16 +195,18 @@ def main():
                                                     dashboard_address=None)
     client = Client(a.scheduler or cluster)
     workers = len(client.scheduler_info()["workers"])
-    futures = {client.submit(run_one, a.runner, scene, sets, o, a.fresh, pure=False): (scene, combo, o)
+    futures = {client.submit(run_one, a.runner, scene, sets, o, a.fresh, pure=False): (scene, combo, sets, o)
                for scene, combo, sets, o in tasks}
     rows, skipped, failed = [], 0, 0
     for n, fut in enumerate(as_completed(futures), 1):
-        scene, combo, o = futures[fut]
+        scene, combo, sets, o = futures[fut]
         s = fut.result()
         skipped += bool(s.get("skipped"))
         failed += s.get("status") != "finished"
         row = dict(scene=os.path.relpath(scene, ROOT), folder=os.path.relpath(o, out), status=s.get("status", "missing"),
                    wall_time_s=s.get("wall_time_s", ""), **combo)
+        if a.cases:
+            row["overrides"] = " ".join(sets)
         row.update({m: s.get(m, "") for m in METRICS})
         rows.append(row)
         bar = "#" * (30 * n // len(tasks))
@@ -175,14 +217,15 @@ def main():
     if cluster:
         cluster.close()
     rows.sort(key=lambda r: r["folder"])
-    fields = ["scene", "folder", "status", "wall_time_s"] + grid_keys(grid) + list(METRICS)
+    fields = ["scene", "folder", "status", "wall_time_s"] + grid_keys(grid) + (["overrides"] if a.cases else []) + list(METRICS)
     with open(os.path.join(out, "summary.csv"), "w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=fields)
         w.writeheader()
         w.writerows(rows)
-    plot(rows, grid, a.metric, os.path.join(out, "summary.png"))
-    print("sweep: %d runs (%d skipped as finished, %d not finished) on %d workers in %.1f s; %s/summary.csv, summary.png"
-          % (len(tasks), skipped, failed, workers, time.time() - start, out))
+    if grid:
+        plot(rows, grid, a.metric, os.path.join(out, "summary.png"))
+    print("sweep: %d runs (%d skipped as finished, %d not finished) on %d workers in %.1f s; %s/summary.csv%s"
+          % (len(tasks), skipped, failed, workers, time.time() - start, out, ", summary.png" if grid else ""))
     return 1 if failed else 0
 
 
