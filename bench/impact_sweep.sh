@@ -9,8 +9,9 @@
 # SET=KEY=VALUE adds one more override to every run (its own folder), e.g.
 # SET=wetting.closure=line_force.
 #   bash bench/impact_sweep.sh [JOBS] [N]
-# One thread per run, JOBS runs at a time (default: the number of cores). About 15 minutes
-# of one core per water run at N = 100 (25 for the two wide ones) and 15 for the glycerin one.
+# One thread per run, JOBS runs at a time (bench/sweep.py, default: the number of cores;
+# RESUME=1 keeps the runs a cut sweep finished). About 15 minutes of one core per water run
+# at N = 100 (25 for the two wide ones) and 15 for the glycerin one.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 JOBS=${1:-$(nproc)}
@@ -19,27 +20,21 @@ SET=${SET:-}
 OUT=bench/out/impact_n$N${SET:+_${SET//[^A-Za-z0-9]/_}}
 mkdir -p "$OUT"
 BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
-RUN="env LD_LIBRARY_PATH=$BIN $BIN/droplet_sph_run"
-run_case() {
-  local name=$1
-  shift
-  /usr/bin/time -f "%e" -o "$OUT/$name.time" $RUN "$@" ${SET:+--set "$SET"} --out "$OUT/$name" --threads 1 \
-    > "$OUT/$name.log" 2>&1 || echo "FAILED: $OUT/$name (see $OUT/$name.log)"
-}
-export -f run_case; export RUN OUT SET
 {
   # Longest first. Each water run ends a little after the maximum spread seen at 50 x 50.
   for a in 50 70 90 100 110 130 145 160 175; do
     # Below 90 degrees the drop spreads to D/D0 ~ 4 and would reach the side wall of the
     # paper's 1125 um box: those runs get a box 1.5x wider (150 x 100 particles).
     extra=""
-    (( a < 90 )) && extra="--set domain.xmax=1687.5e-6 --set time.end=1.5e-3"
-    (( a >= 90 && a < 130 )) && extra="--set time.end=1.4e-3"
-    (( a == 130 )) && extra="--set time.end=1.2e-3"
-    (( a > 130 )) && extra="--set time.end=1.0e-3"
-    echo "water_$a config/scenes/impact_water.yaml --set wetting.theta_deg=$a --set resolution.dx=1125e-6/$N $extra"
-    (( a == 70 )) && echo "glycerin config/scenes/impact_glycerin.yaml --set time.end=6e-3"
+    (( a < 90 )) && extra="domain.xmax=1687.5e-6 time.end=1.5e-3"
+    (( a >= 90 && a < 130 )) && extra="time.end=1.4e-3"
+    (( a == 130 )) && extra="time.end=1.2e-3"
+    (( a > 130 )) && extra="time.end=1.0e-3"
+    echo "water_$a config/scenes/impact_water.yaml wetting.theta_deg=$a resolution.dx=1125e-6/$N $extra"
+    (( a == 70 )) && echo "glycerin config/scenes/impact_glycerin.yaml time.end=6e-3"
   done
-} | xargs -P "$JOBS" -I{} bash -c 'run_case {}'
+} | LD_LIBRARY_PATH=$BIN /usr/bin/python3 bench/sweep.py --out "$OUT" --cases - --runner "$BIN/droplet_sph_run" \
+  --workers "$JOBS" ${SET:+--set "$SET"} $([[ ${RESUME:-} == 1 ]] || echo --fresh) \
+  || echo "impact_sweep: some runs did not finish (see $OUT/*.log)"
 # With SET the plots go beside the runs, not over bench/'s (those are the default sweep's).
 /usr/bin/python3 bench/impact_plots.py "$OUT" ${SET:+"$OUT"}
