@@ -93,8 +93,12 @@ Complex scaledBesselI(int n, Complex z) {
 }
 
 Complex scaledBesselK(int n, Complex z) {
-  // Up to where the integrand is below exp(-50) of its start (cosh(n t) < exp(n t)).
-  const double step = 0.02, end = std::acosh(1.0 + (50.0 + n * 10.0) / z.real());
+  // Needs Re z > 0 (q off the cut: s not on the negative real axis).
+  if (!(z.real() > 1e-8 * std::abs(z))) return {std::nan(""), std::nan("")};
+  // Up to where the integrand is below about exp(-50) of its start; the step shrinks with
+  // |z|, for which the integrand is a Gaussian of width 1 / sqrt(|z|) near t = 0.
+  const double step = std::min(0.02, 0.5 / std::sqrt(std::abs(z)));
+  const double end = std::acosh(1.0 + (50.0 + n * 10.0) / z.real());
   Complex sum = 0.5;
   for (double t = step; t < end + step; t += step) sum += std::exp(-z * (std::cosh(t) - 1.0)) * std::cosh(n * t);
   return sum * step;
@@ -158,17 +162,19 @@ Complex modeDeterminant(Complex s, int n, double alpha, double rhoIn, double muI
 
 std::complex<double> dropModeExact(int n, double alpha, double rhoIn, double muIn, double rhoOut, double muOut,
                                    double R) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (n < 2 || !(alpha > 0.0) || !(muIn > 0.0) || !(muOut > 0.0)) return {nan, nan};  // no oscillating mode
   const double w0 = dropModeOmega0(n, alpha, rhoIn, rhoOut, R);
   auto f = [&](Complex s) { return modeDeterminant(s, n, alpha, rhoIn, muIn, rhoOut, muOut, R); };
   Complex s0(-dropModeDamping(n, muIn, muOut, rhoIn, rhoOut, R), w0), s1 = s0 * 0.98;
   Complex f0 = f(s0), f1 = f(s1);
   for (int it = 0; it < 60; ++it) {  // secant iteration
-    if (f1 == f0) break;
+    if (f1 == f0 || !std::isfinite(std::abs(f1))) break;
     const Complex s2 = s1 - f1 * (s1 - s0) / (f1 - f0);
     s0 = s1, f0 = f1, s1 = s2, f1 = f(s1);
-    if (std::abs(s1 - s0) < 1e-12 * w0) return s1;
+    // Converged to a damped oscillation (an overdamped root on the real axis is not one).
+    if (std::abs(s1 - s0) < 1e-10 * w0) return s1.imag() > 1e-6 * w0 ? s1 : Complex(nan, nan);
   }
-  const double nan = std::numeric_limits<double>::quiet_NaN();
   return {nan, nan};
 }
 
@@ -358,7 +364,7 @@ std::vector<std::pair<std::string, double>> caseMetrics(const Scene& scene,
     const double gamma = dropModeDamping(2, in.mu, out.mu, in.rho0, out.rho0, R);
     const bool viscous = in.mu > 0.0 && out.mu > 0.0;
     const std::complex<double> exact = viscous ? dropModeExact(2, alpha, in.rho0, in.mu, out.rho0, out.mu, R)
-                                               : std::complex<double>(-gamma, std::sqrt(w0 * w0 - gamma * gamma));
+                                               : std::complex<double>(-gamma, std::sqrt(std::max(0.0, w0 * w0 - gamma * gamma)));
     const double window = 0.15 * 2 * kPi / w0, start = scene.velocityField.atTime;
     const Oscillation mode = analyseOscillation(t, shape, start, window);
     const Oscillation com = analyseOscillation(t, xc, start, window);

@@ -376,14 +376,16 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
   for (size_t i = ps.ghostBegin(); i < ps.size(); ++i) visit(i);
   // Young's force as an acceleration, the traction as a force density: both depend only on
   // the distance to the line's point.
-  std::vector<Vec2> accel(nl, Vec2::Zero()), density(nl, Vec2::Zero());
-  for (size_t l = 0; l < nl; ++l)
-    if (massW[l] > 0.0) accel[l] = young[l] / massW[l], density[l] = traction[l] / volumeW[l];
+  std::vector<Vec2> accel(nl, Vec2::Zero()), tractionPerVolume(nl, Vec2::Zero());
+  for (size_t l = 0; l < nl; ++l) {
+    if (massW[l] > 0.0) accel[l] = young[l] / massW[l];
+    if (volumeW[l] > 0.0) tractionPerVolume[l] = traction[l] / volumeW[l];
+  }
   for (size_t i = 0; i < ps.nFluid; ++i) {
     Vec2 f = Vec2::Zero();
     for (size_t l = 0; l < nl; ++l) {
       const double d2 = (ps.r[i] - lines_[l].point).squaredNorm();
-      if (d2 < support2) f += kernel.W(std::sqrt(d2)) * (ps.m[i] * accel[l] - volume(i) * density[l]);
+      if (d2 < support2) f += kernel.W(std::sqrt(d2)) * (ps.m[i] * accel[l] - volume(i) * tractionPerVolume[l]);
     }
     ps.a[i] += f / ps.m[i];
     total += f;

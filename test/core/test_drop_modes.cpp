@@ -18,9 +18,16 @@ TEST(DropModes, ExactTheoryHasTheInviscidAndFreeDropLimits) {
   const std::complex<double> s = dropModeExact(2, 1.0, 1.0, 1e-6, 1.0, 1e-6, 0.1875);
   EXPECT_NEAR(s.imag() / w0, 1.0, 0.01);
   EXPECT_LT(s.real(), 0.0);  // damped
+  // The interface's boundary layer is a Stokes layer: its correction to s is proportional to
+  // (1 - i) sqrt(nu), so the frequency falls by as much as the damping grows (the irrotational
+  // part, 2.3e-4, is 1.3% of the damping 0.0175 here): 5% allowed.
+  EXPECT_NEAR((w0 - s.imag()) / -s.real(), 1.0, 0.05);
+  // No oscillating mode: NaN, not a hang.
+  EXPECT_TRUE(std::isnan(dropModeExact(1, 1.0, 1.0, 0.01, 1.0, 0.01, 0.1875).real()));
+  EXPECT_TRUE(std::isnan(dropModeExact(2, 1.0, 1.0, 0.0, 1.0, 0.01, 0.1875).real()));
   // A free drop (outer fluid 1e6 times lighter, 1e6 times less viscous) with weak viscosity:
   // no interfacial boundary layer, so the damping is Lamb's irrotational 2 n (n - 1) nu / R^2
-  // (= 0.004 here) to O(sqrt(nu / (omega R^2))) = 1%: 3% allowed.
+  // (= 0.004 here) to O(sqrt(nu / (omega R^2))) = 2% (n = 2; measured 1.4% below): 3% allowed.
   for (int n : {2, 3}) {
     const std::complex<double> f = dropModeExact(n, 1.0, 1.0, 1e-3, 1e-6, 1e-9, 1.0);
     EXPECT_NEAR(-f.real() / dropModeDamping(n, 1e-3, 1e-9, 1.0, 1e-6, 1.0), 1.0, 0.03) << n;
@@ -28,11 +35,12 @@ TEST(DropModes, ExactTheoryHasTheInviscidAndFreeDropLimits) {
   }
 }
 
-TEST(DropModes, ExactTheoryOfTheRodMatchesAnIndependentSolution) {
-  // The rod (R = 0.1875, rho 1 / 1, alpha 1, equal viscosities): reference values from an
-  // independent solution of the same normal-mode problem with SciPy's complex Bessel
-  // functions (scipy.special.iv, kv, ivp, kvp) and mpmath.findroot, 2026-12-16. Tolerance
-  // 5e-4 relative: the references are given to 4 digits.
+TEST(DropModes, ExactTheoryOfTheRodMatchesASecondImplementation) {
+  // The rod (R = 0.1875, rho 1 / 1, alpha 1, equal viscosities): reference values from a
+  // second implementation of the same normal-mode equations (bench/rod_theory.py, SciPy's
+  // complex Bessel functions scipy.special.iv, kv, ivp, kvp and mpmath.findroot, 2026-12-16):
+  // it checks the Bessel functions and the root finding; the physics is checked by the limits
+  // above. Tolerance 5e-4 relative: the references are given to 4 digits.
   struct Ref {
     double mu, period, damping;
   };

@@ -40,12 +40,15 @@ TEST(LineForce, CapBodyHoldsItsAreaAndShape) {
 TEST(LineForce, WallTakesAlphaCosThetaDAtEachLine) {
   // One contact line in the domain, far from the symmetry plane (no ghosts in its support):
   // the fluid receives alpha cos(theta_D) toward the gas, exactly, by the normalisation.
-  for (double theta : {20.0, 60.0, 90.0, 150.0}) {
-    Solver solver(capScene(theta, 60, {{"surface_tension.alpha", "2"}}));
-    const Vec2 reaction = solver.wetting().wallReaction();
-    EXPECT_NEAR(reaction.x(), -2.0 * std::cos(theta * kPi / 180), 1e-9) << theta;  // gas toward +x
-    EXPECT_NEAR(reaction.y(), 0.0, 1e-12) << theta;
-  }
+  // Also with a gas 1000 times lighter, where Young's force (by mass) and the traction's
+  // take-back (by volume) are spread with different weights.
+  for (const char* gasRho : {"1", "0.001"})
+    for (double theta : {20.0, 60.0, 90.0, 150.0}) {
+      Solver solver(capScene(theta, 60, {{"surface_tension.alpha", "2"}, {"phases.gas.rho0", gasRho}}));
+      const Vec2 reaction = solver.wetting().wallReaction();
+      EXPECT_NEAR(reaction.x(), -2.0 * std::cos(theta * kPi / 180), 1e-9) << theta << " " << gasRho;  // gas toward +x
+      EXPECT_NEAR(reaction.y(), 0.0, 1e-12) << theta << " " << gasRho;
+    }
   // The paper's closure applies no line force.
   Solver eq12(capScene(60, 60, {{"wetting.closure", "eq12"}}));
   EXPECT_EQ(eq12.wetting().wallReaction(), Vec2(Vec2::Zero()));

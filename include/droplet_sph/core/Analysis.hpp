@@ -41,10 +41,13 @@ double dampedPeriod(double omega0, double gamma);
 // plus a vortical one (stream function I_n(q r) inside, K_n(q r) outside, q^2 = s rho / mu);
 // at r = R both velocity components and the tangential stress are continuous, the interface
 // moves with the fluid, and the normal stress jumps by alpha (n^2 - 1) eta / R^2. With two
-// fluids the vortical boundary layer at the interface adds damping and lowers the frequency
-// by O(sqrt(mu)), which the irrotational gamma above leaves out: for the rod (R = 0.1875,
-// rho 1 / 1, alpha 1) at mu = 0.01 the period is 0.3208, not 0.2962. Needs mu > 0 in both
-// fluids; starts from -gamma + i omega0 and returns NaN if the root is not found.
+// fluids the vortical boundary layer at the interface changes the damping (as mu falls it
+// dominates it, O(sqrt(mu)) against O(mu)) and lowers the frequency by O(sqrt(mu)), which the
+// irrotational gamma above leaves out: for the rod (R = 0.1875, rho 1 / 1, alpha 1) at
+// mu = 0.01 the period is 0.3208, not 0.2962. Needs n >= 2, alpha > 0 and mu > 0 in both
+// fluids; starts from -gamma + i omega0 and returns NaN if no damped oscillation is found
+// (overdamped, or no convergence). Small |q R| (very viscous fluids, |q R| < 1) loses
+// digits: the Bessel integrals cancel there.
 std::complex<double> dropModeExact(int n, double alpha, double rhoIn, double muIn, double rhoOut, double muOut,
                                    double R);
 

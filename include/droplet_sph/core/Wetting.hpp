@@ -129,7 +129,8 @@ public:
   // was driven into the floor). With equal rho0 the two weights are the same. Ghosts are in
   // the sums, so that a line near a symmetry plane or periodic side shares its force with its
   // image. The walls' net wall-parallel surface force at l is then exactly alpha cos(theta_l)
-  // toward the gas. A fluid particle whose nearest wall has no line loses its wall-parallel
+  // toward the gas when no ghost lies within a kernel support of x_l (a ghost's share goes to
+  // no real particle). A fluid particle whose nearest wall has no line loses its wall-parallel
   // part on the spot (no line, no wall-parallel surface force). Call after the accelerations;
   // the walls take the reaction (wallReaction).
   void applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::vector<Vec2>& wallTangential);
