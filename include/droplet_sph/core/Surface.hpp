@@ -1,0 +1,64 @@
+// The solid-surface abstraction walls of any shape enter through (design.md, "Walls of any
+// shape"; issue 14): one connected piece of a solid's surface, a closed polygon (a wedge,
+// a box, a pillar) or a circle (a fibre, a cylinder), with the solid inside. It answers
+// what every wall treatment needs at a point: the signed distance (positive in the fluid),
+// the closest surface point, the normal into the fluid, the tangent and the surface
+// coordinate (arc length, counter-clockwise from the first vertex or from the circle's
+// +x point), and it makes the wall particles: layers that follow the surface, each with
+// the surface data of its own closest point.
+#pragma once
+#include <vector>
+
+#include "droplet_sph/core/Types.hpp"
+
+namespace droplet_sph {
+
+// What a point sees of a surface piece.
+struct SurfacePoint {
+  Vec2 point = Vec2::Zero();          // the closest point on the surface
+  Vec2 normal = Vec2::UnitY();        // unit, out of the solid (into the fluid)
+  Vec2 tangent = Vec2::UnitX();       // unit, the normal turned by +90 degrees: s grows along it
+  double s = 0.0;                     // surface coordinate of `point`, in [0, length)
+  double distance = 0.0;              // signed: > 0 in the fluid, < 0 inside the solid
+};
+
+// A wall particle of a piece: its position and what it sees of the surface.
+struct SurfaceParticle {
+  Vec2 r = Vec2::Zero();
+  SurfacePoint surface;
+  int layer = 0;  // 0 the layer next to the surface
+};
+
+class SurfacePiece {
+ public:
+  // A closed polygon, vertices in counter-clockwise order (the solid on the left of each
+  // edge, i.e. inside). Throws std::invalid_argument for fewer than 3 vertices, a repeated
+  // vertex, clockwise order, or crossing edges.
+  static SurfacePiece polygon(std::vector<Vec2> vertices);
+  // A circle of radius > 0, the solid inside.
+  static SurfacePiece circle(const Vec2& centre, double radius);
+
+  SurfacePoint closest(const Vec2& p) const;
+  double length() const { return length_; }
+  // The surface point at coordinate s (wrapped into [0, length)).
+  Vec2 at(double s) const;
+  bool isCircle() const { return radius_ > 0.0; }
+  const std::vector<Vec2>& vertices() const { return vertices_; }
+
+  // Wall particles filling the solid from its surface to depth layers * dx: layer k lies at
+  // depth (k + 1/2) dx, along the surface at a spacing as close to dx as a whole number of
+  // particles per edge (or per circle) allows. At a corner where the solid is convex the
+  // deeper layers shorten, and a particle that comes closer than dx/2 to another of its
+  // layer is left out; where the solid is reflex (a groove's bottom) each layer follows a
+  // circular arc of its depth around the vertex. A circle is filled to its centre at most.
+  std::vector<SurfaceParticle> wallParticles(double dx, int layers) const;
+
+ private:
+  std::vector<Vec2> vertices_;  // polygon
+  std::vector<double> start_;   // surface coordinate of each vertex
+  Vec2 centre_ = Vec2::Zero();  // circle
+  double radius_ = 0.0;
+  double length_ = 0.0;
+};
+
+}  // namespace droplet_sph
