@@ -50,6 +50,8 @@ def run_one(runner, scene, sets, out, fresh):
         if s.get("status") == "finished":
             return dict(s, skipped=True)
     os.makedirs(out, exist_ok=True)
+    if os.path.exists(done):  # stale (--fresh): gone before the run, so a cut sweep cannot resume on it
+        os.remove(done)
     cmd = [runner, scene, "--out", out, "--threads", "1"]
     for kv in sets:
         cmd += ["--set", kv]
