@@ -10,6 +10,9 @@
 # the exact cap, and the wall-parallel force per unit length that angle balances (alpha cos theta).
 # A third argument is one more scene override, e.g. wetting.closure=line_force (its own folder);
 # ANGLES="15 30" picks the angles (default 10 15 20 30 45 60 90 120 135 150 160 165 170).
+# BACKGROUND=scaled sets both phases' background pressure to max(100, 1.5 alpha / h) for
+# DX = 0.5/N (bench/scaled_background.sh; the scenes' 100 is below alpha / h from 0.5/50 on;
+# its own folder, ..._bgscaled).
 #   bash bench/angle_range.sh [JOBS] [DX] [KEY=VALUE]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,7 +20,13 @@ JOBS=${1:-$(nproc)}
 DX=${2:-0.5/30}
 EXTRA=${3:-}
 ANGLES=(${ANGLES:-10 15 20 30 45 60 90 120 135 150 160 165 170})
-OUT=bench/out/angle_range/${DX//\//_}${EXTRA:+_${EXTRA//[^A-Za-z0-9]/_}}
+OUT=bench/out/angle_range/${DX//\//_}${EXTRA:+_${EXTRA//[^A-Za-z0-9]/_}}${BACKGROUND:+_bg$BACKGROUND}
+BG=()
+if [[ ${BACKGROUND:-} == scaled ]]; then
+  [[ $DX =~ ^0\.5/([0-9]+)$ ]] || { echo "angle_range: BACKGROUND=scaled needs DX = 0.5/N, not $DX" >&2; exit 2; }
+  pb=$(bash bench/scaled_background.sh "${BASH_REMATCH[1]}")
+  BG=(--set phases.liquid.background="$pb" --set phases.gas.background="$pb")
+fi
 mkdir -p "$OUT"
 BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
 # One bench/sweep.py call per scene (Dask LocalCluster of JOBS one-thread workers); RESUME=1
@@ -28,7 +37,7 @@ sweep() {  # SCENE GRID [SET]
   local scene=$1 grid=$2 set=${3:-}
   LD_LIBRARY_PATH=$BIN /usr/bin/python3 bench/sweep.py --out "$OUT" --scene "$scene" --runner "$BIN/droplet_sph_run" \
     --workers "$JOBS" --name 'theta{wetting.theta_deg}' --grid "$grid" ${set:+--set "$set"} \
-    --set resolution.dx="$DX" ${EXTRA:+--set "$EXTRA"} $([[ ${RESUME:-} == 1 ]] || echo --fresh) \
+    --set resolution.dx="$DX" ${EXTRA:+--set "$EXTRA"} ${BG[@]+"${BG[@]}"} $([[ ${RESUME:-} == 1 ]] || echo --fresh) \
     || echo "angle_range: some runs did not finish (see $OUT/theta*.log)"
 }
 join() { local IFS=,; echo "$*"; }
