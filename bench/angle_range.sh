@@ -35,9 +35,8 @@ low=() high=()
 for theta in "${ANGLES[@]}"; do (( theta < 60 )) && low+=("$theta") || high+=("$theta"); done
 sweep() {  # SCENE GRID [SET]
   local scene=$1 grid=$2 set=${3:-}
-  LD_LIBRARY_PATH=$BIN /usr/bin/python3 bench/sweep.py --out "$OUT" --scene "$scene" --runner "$BIN/droplet_sph_run" \
-    --workers "$JOBS" --name 'theta{wetting.theta_deg}' --grid "$grid" ${set:+--set "$set"} \
-    --set resolution.dx="$DX" ${EXTRA:+--set "$EXTRA"} ${BG[@]+"${BG[@]}"} $([[ ${RESUME:-} == 1 ]] || echo --fresh) \
+  bash bench/study_sweep.sh "$BIN" "$OUT" "$JOBS" --scene "$scene" --name 'theta{wetting.theta_deg}' --grid "$grid" \
+    ${set:+--set "$set"} --set resolution.dx="$DX" ${EXTRA:+--set "$EXTRA"} ${BG[@]+"${BG[@]}"} \
     || echo "angle_range: some runs did not finish (see $OUT/theta*.log)"
 }
 join() { local IFS=,; echo "$*"; }

@@ -26,8 +26,7 @@ for n in $(printf '%s\n' "${NS[@]}" | sort -nr); do  # longest first
     bg="phases.liquid.background=$pb phases.gas.background=$pb"
   fi
   echo "n$n config/scenes/relax60.yaml resolution.dx=0.5/$n output.frame_interval=1.0 ${SET:-} $bg"
-done | LD_LIBRARY_PATH=$BIN /usr/bin/python3 bench/sweep.py --out "$OUT" --cases - --runner "$BIN/droplet_sph_run" \
-  --workers "$JOBS" $([[ ${RESUME:-} == 1 ]] || echo --fresh) || echo "convergence: some runs did not finish (see $OUT/n*.log)"
+done | bash bench/study_sweep.sh "$BIN" "$OUT" "$JOBS" --cases - || echo "convergence: some runs did not finish (see $OUT/n*.log)"
 /usr/bin/python3 bench/convergence_plots.py "$OUT" "${NS[@]}"
 /usr/bin/python3 - "$OUT" "${NS[@]}" <<'PY'
 import json, os, sys

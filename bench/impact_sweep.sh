@@ -33,8 +33,7 @@ BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
     echo "water_$a config/scenes/impact_water.yaml wetting.theta_deg=$a resolution.dx=1125e-6/$N $extra"
     (( a == 70 )) && echo "glycerin config/scenes/impact_glycerin.yaml time.end=6e-3"
   done
-} | LD_LIBRARY_PATH=$BIN /usr/bin/python3 bench/sweep.py --out "$OUT" --cases - --runner "$BIN/droplet_sph_run" \
-  --workers "$JOBS" ${SET:+--set "$SET"} $([[ ${RESUME:-} == 1 ]] || echo --fresh) \
+} | bash bench/study_sweep.sh "$BIN" "$OUT" "$JOBS" --cases - ${SET:+--set "$SET"} \
   || echo "impact_sweep: some runs did not finish (see $OUT/*.log)"
 # With SET the plots go beside the runs, not over bench/'s (those are the default sweep's).
 /usr/bin/python3 bench/impact_plots.py "$OUT" ${SET:+"$OUT"}

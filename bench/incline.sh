@@ -21,7 +21,6 @@ BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
 for beta in "${BETAS[@]}"; do
   /usr/bin/python3 -c "import math; b = math.radians($beta)
 print(\"beta$beta config/scenes/incline.yaml 'gravity=[%.6f, %.6f]'\" % (11.66 * math.sin(b), -11.66 * math.cos(b)))"
-done | LD_LIBRARY_PATH=$BIN /usr/bin/python3 bench/sweep.py --out "$OUT" --cases - --runner "$BIN/droplet_sph_run" \
-  --workers "$JOBS" --set resolution.dx="$DX" ${END:+--set time.end=$END} $([[ ${RESUME:-} == 1 ]] || echo --fresh) \
+done | bash bench/study_sweep.sh "$BIN" "$OUT" "$JOBS" --cases - --set resolution.dx="$DX" ${END:+--set time.end=$END} \
   || echo "incline: some runs did not finish (see $OUT/beta*.log)"
 /usr/bin/python3 bench/incline.py "$OUT" "${BETAS[@]}"

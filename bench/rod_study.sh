@@ -35,7 +35,6 @@ background() {  # the override for N particles per 0.5
       "'bodies=[{shape: circle, phase: liquid, center: [0.5, 0.5], radius: 0.1875}]'" \
       "'velocity_field.center=[0.5, 0.5]'"
   done; fi
-} | LD_LIBRARY_PATH=$BIN /usr/bin/python3 bench/sweep.py --out "$OUT" --cases - --runner "$BIN/droplet_sph_run" \
-  --workers "$JOBS" --set output.frame_interval=0.5 $([[ ${RESUME:-} == 1 ]] || echo --fresh) \
+} | bash bench/study_sweep.sh "$BIN" "$OUT" "$JOBS" --cases - --set output.frame_interval=0.5 \
   || echo "rod_study: some runs did not finish (see $OUT/*.log)"
 /usr/bin/python3 bench/rod_study.py "$OUT"

@@ -35,7 +35,6 @@ BIN=$(bash bench/private_bin.sh "${OUT#bench/out/}")
     for n in 45 30 20; do echo "rod_$1_$n config/scenes/rod.yaml resolution.dx=0.5/$n $kern"; done
     for n in 60 40 30; do echo "laplace_$1_$n config/scenes/laplace.yaml resolution.dx=1/$n $kern"; done
   done
-} | LD_LIBRARY_PATH=$BIN /usr/bin/python3 bench/sweep.py --out "$OUT" --cases - --runner "$BIN/droplet_sph_run" \
-  --workers "$JOBS" --set output.frames=false $([[ ${RESUME:-} == 1 ]] || echo --fresh) \
+} | bash bench/study_sweep.sh "$BIN" "$OUT" "$JOBS" --cases - --set output.frames=false \
   || echo "speed_vs_error: some runs did not finish (see $OUT/*.log)"
 /usr/bin/python3 bench/speed_vs_error.py "$OUT"
