@@ -12,7 +12,9 @@
 # ANGLES="15 30" picks the angles (default 10 15 20 30 45 60 90 120 135 150 160 165 170).
 # BACKGROUND=scaled sets both phases' background pressure to max(100, 1.5 alpha / h) for
 # DX = 0.5/N (bench/scaled_background.sh; the scenes' 100 is below alpha / h from 0.5/50 on;
-# its own folder, ..._bgscaled).
+# its own folder, ..._bgscaled). START=exact starts every angle from its own exact cap instead
+# (held, not relaxed: does the closure keep the equilibrium?), below 60 on cap_small_angle.yaml,
+# from 60 on config/scenes/hard/cap_large_angle.yaml (0.5 x 0.5, t = 10); folder ..._exact.
 #   bash bench/angle_range.sh [JOBS] [DX] [KEY=VALUE]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -20,7 +22,8 @@ JOBS=${1:-$(nproc)}
 DX=${2:-0.5/30}
 EXTRA=${3:-}
 ANGLES=(${ANGLES:-10 15 20 30 45 60 90 120 135 150 160 165 170})
-OUT=bench/out/angle_range/${DX//\//_}${EXTRA:+_${EXTRA//[^A-Za-z0-9]/_}}${BACKGROUND:+_bg$BACKGROUND}
+OUT=bench/out/angle_range/${DX//\//_}${EXTRA:+_${EXTRA//[^A-Za-z0-9]/_}}${BACKGROUND:+_bg$BACKGROUND}${START:+_$START}
+[[ -z ${START:-} || ${START} == exact ]] || { echo "angle_range: START is exact or unset, not $START" >&2; exit 2; }
 BG=()
 if [[ ${BACKGROUND:-} == scaled ]]; then
   [[ $DX =~ ^0\.5/([0-9]+)$ ]] || { echo "angle_range: BACKGROUND=scaled needs DX = 0.5/N, not $DX" >&2; exit 2; }
@@ -41,7 +44,14 @@ sweep() {  # SCENE GRID [SET]
 }
 join() { local IFS=,; echo "$*"; }
 capped=()
-for theta in ${low[@]+"${low[@]}"}; do capped+=("$theta:$((theta + 15))"); done
+start=15; [[ ${START:-} == exact ]] && start=0  # the cap's angle above theta_D
+for theta in ${low[@]+"${low[@]}"}; do capped+=("$theta:$((theta + start))"); done
 (( ${#low[@]} )) && sweep config/scenes/hard/cap_small_angle.yaml "wetting.theta_deg:bodies.0.theta_deg=$(join "${capped[@]}")"
-(( ${#high[@]} )) && sweep config/scenes/hard/theta175.yaml "wetting.theta_deg=$(join "${high[@]}")" time.end=10
+if [[ ${START:-} == exact ]]; then
+  held=()
+  for theta in ${high[@]+"${high[@]}"}; do held+=("$theta:$theta"); done
+  (( ${#high[@]} )) && sweep config/scenes/hard/cap_large_angle.yaml "wetting.theta_deg:bodies.0.theta_deg=$(join "${held[@]}")"
+else
+  (( ${#high[@]} )) && sweep config/scenes/hard/theta175.yaml "wetting.theta_deg=$(join "${high[@]}")" time.end=10
+fi
 /usr/bin/python3 bench/angle_range.py "$OUT" "${ANGLES[@]}"

@@ -45,7 +45,7 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   const Scene& scene = solver.scene();
   const ParticleSet& ps = solver.particles();
   const Body* drop = scene.drop();
-  const std::vector<WallSide> walls = wallSides(scene);
+  const std::vector<Wall> walls = sceneWalls(scene);
   if (!drop || walls.empty() || !scene.phases[kGas].present) return;
   const double dx = scene.dx, band = 1.5 * solver.kernel().support();
 
@@ -54,15 +54,17 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   const std::vector<ContactLine> all = findContactLines(ps, scene, walls, &layers);
   const int best = wettedWall(layers);
   if (best < 0) return;
-  const WallSide& w = walls[best];
+  const Wall& w = walls[best];
   d.wettedWall = best;
   std::vector<ContactLine> lines;
   for (const ContactLine& cl : all)
     if (cl.wall == best) lines.push_back(cl);
   if (lines.empty()) return;
   // Along-wall extent of the domain, to tell real lines from mirrored ones.
+  // (A solid's surface has no images: all its lines are real.)
   const bool alongX = w.side == kBottom || w.side == kTop;
-  const double sLo = alongX ? scene.xmin : scene.ymin, sHi = alongX ? scene.xmax : scene.ymax;
+  const double sLo = w.side < 0 ? -HUGE_VAL : alongX ? scene.xmin : scene.ymin;
+  const double sHi = w.side < 0 ? HUGE_VAL : alongX ? scene.xmax : scene.ymax;
 
   // Interface points: midpoints of nearest liquid-gas neighbour pairs (the C = 0.5 crossing),
   // mirrored across symmetry planes so a half drop gives its whole arc.
@@ -102,8 +104,19 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   if (fitCircle(arc, c, R)) {
     d.fitCentre = c;
     d.fitRadius = R;
-    const double yc = w.height(c);
-    d.contactAngleFitDeg = std::acos(std::clamp(-yc / R, -1.0, 1.0)) * kDeg;
+    // The angle inside the liquid between the circle and the wall where they meet: on a flat
+    // wall cos = -yc / R, yc the centre's height above the wall's line through the first
+    // contact line (a solid's signed distance would measure a centre inside it from its
+    // nearest face, perhaps the far one); on a circular solid of radius Rs, its centre d from
+    // the drop's, cos = (Rs^2 + R^2 - d^2) / (2 R Rs) (the flat one as Rs grows).
+    double cosine;
+    if (w.surface.isCircle()) {
+      const double Rs = w.surface.radius(), dc = (c - w.surface.centre()).norm();
+      cosine = (Rs * Rs + R * R - dc * dc) / (2 * R * Rs);
+    } else {
+      cosine = -(w.surface.isHalfPlane() ? w.height(c) : lines[0].wallNormal.dot(c - lines[0].point)) / R;
+    }
+    d.contactAngleFitDeg = std::acos(std::clamp(cosine, -1.0, 1.0)) * kDeg;
     // Normal deviation: computed liquid normals vs the fitted circle's, above the band.
     double worst = 0.0;
     for (size_t i = 0; i < ps.nFluid; ++i) {
@@ -122,17 +135,17 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   const double fitRadius = 6.0 * dx;
   for (const ContactLine& cl : lines) {
     if (cl.s < sLo || cl.s > sHi) continue;  // a mirrored image
-    LineView view{cl.point, cl.towardGas, w.normal};
+    LineView view{cl.point, cl.towardGas, cl.wallNormal};
     std::vector<Vec2> near;
     for (size_t k = 0; k < nReal; ++k)
       if ((pts[k] - cl.point).norm() < fitRadius && w.height(pts[k]) > 0) near.push_back(pts[k]);
     ++d.contactLines;
     if (near.size() >= 3) {
       Vec2 dir = lineDirection(near);
-      if (dir.dot(w.normal) < 0) dir = -dir;
+      if (dir.dot(cl.wallNormal) < 0) dir = -dir;
       view.interface = dir;
       view.localDeg = std::acos(std::clamp(dir.dot(-cl.towardGas), -1.0, 1.0)) * kDeg;
-      (cl.towardGas.dot(w.tangent) > 0 ? d.contactAngleRightDeg : d.contactAngleLeftDeg) = view.localDeg;
+      (cl.towardGas.dot(cl.wallTangent) > 0 ? d.contactAngleRightDeg : d.contactAngleLeftDeg) = view.localDeg;
       sumLocal += view.localDeg, ++nLocal;
     }
     d.lineViews.push_back(view);
@@ -151,17 +164,18 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   // by the distance from the drop centre to the domain side on that side.
   const double sc = based ? 0.5 * (sMin + sMax) : w.s(drop->center);
   std::vector<double> sum(kWallShearBins, 0.0), count(kWallShearBins, 0.0);
-  for (size_t i = 0; i < ps.nFluid; ++i) {
-    const double h = w.height(ps.r[i]);
+  for (size_t i = 0; i < (w.side >= 0 ? ps.nFluid : 0); ++i) {  // domain sides only (binned to their ends)
+    const SurfacePoint q = w.closest(ps.r[i]);
+    const double h = q.distance;
     if (h <= 0 || h >= dx) continue;
-    const double s = w.s(ps.r[i]);
+    const double s = q.s;
     const double end = s >= sc ? sHi : sLo;
     if (end == sc) continue;
     const double f = (s - sc) / (end - sc);
     const int bin = std::min(kWallShearBins - 1, static_cast<int>(f * kWallShearBins));
     if (bin < 0) continue;
     const double outward = s >= sc ? 1.0 : -1.0;
-    sum[bin] += outward * ps.v[i].dot(w.tangent) / h;
+    sum[bin] += outward * ps.v[i].dot(q.tangent) / h;
     count[bin] += 1;
   }
   d.wallShear.assign(kWallShearBins, 0.0);
@@ -227,9 +241,9 @@ Diagnostics measure(const Solver& solver) {
   const bool onWall = std::isfinite(d.fitRadius);
   const Vec2 c = onWall ? d.fitCentre : drop->center;
   const double R = onWall ? d.fitRadius : drop->radius, band = solver.kernel().support(), dx = scene.dx;
-  const std::vector<WallSide> walls = wallSides(scene);
+  const std::vector<Wall> walls = sceneWalls(scene);
   auto nearWall = [&](const Vec2& r) {
-    for (const WallSide& w : walls)
+    for (const Wall& w : walls)
       if (w.height(r) < band) return true;
     return false;
   };

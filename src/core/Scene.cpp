@@ -2,6 +2,8 @@
 
 #include <yaml-cpp/yaml.h>
 
+#include <Eigen/Geometry>
+
 #include <cmath>
 #include <fstream>
 #include <limits>
@@ -242,32 +244,123 @@ PhaseProps readPhase(MapReader& r, int phase) {
 
 // A cap body (method.md 7): on a wall side, its base centred at `at` along that wall.
 void readCap(const Scene& s, MapReader& r, Body& b) {
-  const std::string wall = r.text("wall", std::string(sideName(kBottom)),
-                                  {sideName(kLeft), sideName(kRight), sideName(kBottom), sideName(kTop)});
+  std::vector<std::string> walls{sideName(kLeft), sideName(kRight), sideName(kBottom), sideName(kTop)};
+  for (const Solid& solid : s.solids) walls.push_back(solid.key);
+  const std::string wall = r.text("wall", std::string(sideName(kBottom)), walls);
+  b.wall = -1;
   for (int side = 0; side < 4; ++side)
     if (wall == sideName(side)) b.wall = side;
-  if (!s.isWall(b.wall))
+  for (size_t k = 0; k < s.solids.size(); ++k)
+    if (wall == s.solids[k].key) b.solid = static_cast<int>(k);
+  if (b.wall >= 0 && !s.isWall(b.wall))
     fail(r.key("wall"), r.child("wall"), "the " + wall + " side is not a wall (no_slip or free_slip) in this scene");
   b.area = r.number("area", std::nullopt, 0, kInf, true);
   b.thetaDeg = r.number("theta_deg", std::nullopt, 0, 180, true, true);
-  const bool alongX = b.wall == kBottom || b.wall == kTop;
-  const double lo = alongX ? s.xmin : s.ymin, hi = alongX ? s.xmax : s.ymax;
-  const double at = r.number("at", 0.5 * (lo + hi), lo, hi);
   const double t = b.thetaDeg * kPi / 180.0;
   const double R = std::sqrt(b.area / (t - std::sin(t) * std::cos(t)));
-  b.wallNormal = b.wall == kLeft ? Vec2(1, 0) : b.wall == kRight ? Vec2(-1, 0) : b.wall == kBottom ? Vec2(0, 1) : Vec2(0, -1);
-  const double surface = s.sideCoordinate(b.wall);
-  b.center = alongX ? Vec2(at, surface) : Vec2(surface, at);
+  double across;  // room above the wall for the cap's height
+  if (b.wall >= 0) {
+    const bool alongX = b.wall == kBottom || b.wall == kTop;
+    const double lo = alongX ? s.xmin : s.ymin, hi = alongX ? s.xmax : s.ymax;
+    const double at = r.number("at", 0.5 * (lo + hi), lo, hi);
+    b.wallNormal = b.wall == kLeft ? Vec2(1, 0) : b.wall == kRight ? Vec2(-1, 0) : b.wall == kBottom ? Vec2(0, 1) : Vec2(0, -1);
+    const double surface = s.sideCoordinate(b.wall);
+    b.center = alongX ? Vec2(at, surface) : Vec2(surface, at);
+    across = alongX ? s.height() : s.width();
+  } else {  // on a solid: `at` is the surface coordinate (arc length) of the base's middle
+    const SurfacePiece& piece = s.solids[b.solid].surface;
+    const double at = r.number("at", std::nullopt, 0, piece.length());
+    const SurfacePoint q = piece.closest(piece.at(at));
+    b.center = q.point, b.wallNormal = q.normal;
+    // Its base must lie on one flat face: the surface at both ends of the base is the line
+    // through the middle.
+    const double half = R * std::sin(t);
+    for (double end : {at - half, at + half}) {
+      const Vec2 e = piece.at(end);
+      if (std::abs(q.normal.dot(e - q.point)) > 1e-9 * (1 + half) || std::abs((e - q.point).norm() - half) > 1e-9 * (1 + half))
+        fail(r.key("at"), r.child("at"),
+             "the cap's base (half-width " + num(half) + ") must lie on one flat face of " + wall);
+    }
+    across = kInf;
+  }
   b.capRadius = R;
   b.capCentre = b.center - R * std::cos(t) * b.wallNormal;
   b.radius = std::sqrt(2.0 * b.area / kPi);
-  const double height = R * (1 - std::cos(t)), across = alongX ? s.height() : s.width();
+  const double height = R * (1 - std::cos(t));
   if (height > across)
     fail(r.key("area"), r.child("area"),
          "the cap is " + num(height) + " high at theta_deg = " + num(b.thetaDeg) + ": more than the domain's " + num(across));
   if (R * std::sin(t) < 2 * s.dx)
     fail(r.key("area"), r.child("area"),
          "the cap's base half-width " + num(R * std::sin(t)) + " must be at least 2 dx = " + num(2 * s.dx));
+}
+
+// A body with phase: solid (issue 14): a polygon (vertices counter-clockwise), a box or a
+// circle, inside the domain and a kernel support away from its periodic and symmetry sides
+// (their images carry no wall particles), no feature under 2 dx.
+Solid readSolid(const Scene& s, MapReader& r, const std::string& shape, const std::string& key) {
+  Solid solid;
+  solid.key = key;
+  solid.noSlip = r.text("wall", std::string("no_slip"), {"no_slip", "free_slip"}) == "no_slip";
+  Vec2 lo, hi;  // bounding box
+  try {
+    if (shape == "circle") {
+      const Vec2 c = r.vec2("center", std::nullopt);
+      const double radius = r.number("radius", std::nullopt, 0, kInf, true);
+      if (radius < 2 * s.dx) fail(r.key("radius"), r.child("radius"), "must be at least 2 dx = " + num(2 * s.dx));
+      solid.surface = SurfacePiece::circle(c, radius);
+      lo = c - Vec2(radius, radius), hi = c + Vec2(radius, radius);
+    } else {
+      std::vector<Vec2> v;
+      if (shape == "box") {
+        lo = r.vec2("min", std::nullopt), hi = r.vec2("max", std::nullopt);
+        if (hi.x() - lo.x() < 2 * s.dx || hi.y() - lo.y() < 2 * s.dx)
+          fail(r.key("max"), r.child("max"), "must be at least 2 dx = " + num(2 * s.dx) + " above min in x and y");
+        v = {lo, Vec2(hi.x(), lo.y()), hi, Vec2(lo.x(), hi.y())};
+      } else {
+        const YAML::Node n = r.child("vertices");
+        if (!n.IsSequence()) fail(r.key("vertices"), n, "must be a list of [x, y] points, counter-clockwise");
+        for (size_t i = 0; i < n.size(); ++i) {
+          const YAML::Node p = n[i];
+          const std::string k = r.key("vertices") + "." + std::to_string(i);
+          if (!p.IsSequence() || p.size() != 2) fail(k, p, "must be a list of two numbers [x, y]");
+          v.emplace_back(MapReader::toNumber(p[0], k), MapReader::toNumber(p[1], k));
+          if (!v.back().allFinite()) fail(k, p, "must be finite");
+        }
+      }
+      // Turned by rotate_deg (counter-clockwise) about `about` (default: the vertices' mean).
+      Vec2 mean = Vec2::Zero();
+      for (const Vec2& p : v) mean += p / double(v.size());
+      const double turn = r.number("rotate_deg", 0.0, -360, 360) * kPi / 180.0;
+      const Vec2 about = r.vec2("about", mean);
+      const Eigen::Rotation2Dd rot(turn);
+      for (Vec2& p : v) p = about + rot * (p - about);
+      for (size_t i = 0; i < v.size(); ++i)
+        if ((v[(i + 1) % v.size()] - v[i]).norm() < s.dx)
+          fail(r.key(shape == "box" ? "max" : "vertices"), r.child(shape == "box" ? "max" : "vertices"),
+               "edge " + std::to_string(i) + " is " + num((v[(i + 1) % v.size()] - v[i]).norm()) +
+                   " long, under dx = " + num(s.dx));
+      lo = hi = v[0];
+      for (const Vec2& p : v) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+      solid.surface = SurfacePiece::polygon(std::move(v));
+    }
+  } catch (const std::invalid_argument& e) {
+    fail(r.key(shape == "polygon" ? "vertices" : "shape"), r.child(shape == "polygon" ? "vertices" : "shape"), e.what());
+  }
+  if (lo.x() < s.xmin || hi.x() > s.xmax || lo.y() < s.ymin || hi.y() > s.ymax)
+    fail(solid.key, r.child("shape"),
+         "the body [" + num(lo.x()) + ", " + num(hi.x()) + "] x [" + num(lo.y()) + ", " + num(hi.y()) +
+             "] must lie inside the domain [" + num(s.xmin) + ", " + num(s.xmax) + "] x [" + num(s.ymin) + ", " +
+             num(s.ymax) + "]");
+  const double support = kernelSupportInH(s.kernel) * s.h();
+  const double gap[4] = {lo.x() - s.xmin, s.xmax - hi.x(), lo.y() - s.ymin, s.ymax - hi.y()};
+  for (int side = 0; side < 4; ++side)
+    if (!s.isWall(side) && gap[side] < support)
+      fail(solid.key, r.child("shape"),
+           "the body comes within " + num(gap[side]) + " of the " + sideName(side) + " side (" +
+               (s.boundary[side] == BoundaryType::Periodic ? "periodic" : "symmetry") +
+               "): keep it a kernel support (" + num(support) + ") away, or make that side a wall");
+  return solid;
 }
 
 Scene buildScene(const YAML::Node& root) {
@@ -355,7 +448,15 @@ Scene buildScene(const YAML::Node& root) {
     for (size_t i = 0; i < list.size(); ++i) {
       MapReader r(list[i], "bodies." + std::to_string(i));
       Body b;
-      const std::string shape = r.text("shape", std::nullopt, {"circle", "box", "cap"});
+      const std::string shape = r.text("shape", std::nullopt, {"circle", "box", "cap", "polygon"});
+      if (r.has("phase") && r.child("phase").IsScalar() && r.child("phase").Scalar() == "solid") {
+        r.text("phase", std::nullopt, {"solid"});
+        if (shape == "cap") fail(r.key("shape"), r.child("shape"), "a solid is a circle, box or polygon");
+        s.solids.push_back(readSolid(s, r, shape, "bodies." + std::to_string(i)));
+        r.rejectUnknown();
+        continue;
+      }
+      if (shape == "polygon") fail(r.key("shape"), r.child("shape"), "a polygon body must be phase: solid");
       b.shape = shape == "circle" ? Body::Shape::Circle : shape == "cap" ? Body::Shape::Cap : Body::Shape::Box;
       b.phase = definedPhase(r, "phase", std::nullopt, false);
       b.velocity = r.vec2("velocity", Vec2::Zero());
@@ -384,6 +485,20 @@ Scene buildScene(const YAML::Node& root) {
     }
   }
   if (s.fillPhase < 0 && s.bodies.empty()) fail("bodies", top.child("bodies"), "no fluid: give bodies or a fill phase");
+  // A fluid body may not reach into a solid (the fill may: the solid takes its place). Tested
+  // on the lattice the solver fills, with dx / 2 of slack for a cap standing on a face.
+  for (size_t b = 0; b < s.bodies.size(); ++b)
+    for (const Solid& solid : s.solids) {
+      const int nx = static_cast<int>(std::lround(s.width() / s.dx)), ny = static_cast<int>(std::lround(s.height() / s.dx));
+      for (int j = 0; j < ny; ++j)
+        for (int i = 0; i < nx; ++i) {
+          const Vec2 p(s.xmin + (i + 0.5) * s.dx, s.ymin + (j + 0.5) * s.dx);
+          if (s.bodies[b].contains(p) && solid.surface.distance(p) < -0.5 * s.dx)
+            throw SceneError("scene: bodies: a " + std::string(phaseName(s.bodies[b].phase)) +
+                             " body overlaps the solid " + solid.key + " at (" + num(p.x()) + ", " + num(p.y()) +
+                             "); fluid bodies must lie outside solids");
+        }
+    }
   s.gravity = top.vec2("gravity", Vec2::Zero());
   if (top.has("surface_tension")) {
     MapReader st(top.child("surface_tension"), "surface_tension");

@@ -71,9 +71,22 @@ void Solver::fillLattice() {
 
   std::vector<Vec2> r, v;
   std::vector<int32_t> phase;
+  // A lattice site in a solid (or on its surface) holds no fluid: the solid's wall particles
+  // take its place. One nearer the surface than dx / 2 (the lattice cuts a tilted or shifted
+  // face anywhere) moves out along the normal to dx / 2, where a domain side has its first
+  // fluid row, so the first layer keeps its distance from the wall's and no particle is lost.
+  auto place = [&](Vec2& p) {
+    for (const Solid& solid : s.solids) {
+      const SurfacePoint q = solid.surface.closest(p);
+      if (q.distance <= 0.0) return false;
+      if (q.distance < 0.5 * s.dx) p = q.point + 0.5 * s.dx * q.normal;
+    }
+    return true;
+  };
   for (int j = 0; j < ny; ++j)
     for (int i = 0; i < nx; ++i) {
-      const Vec2 p = centre(i, j);
+      Vec2 p = centre(i, j);
+      if (!place(p)) continue;
       int ph = s.fillPhase;
       Vec2 vel = Vec2::Zero();
       for (const Body& b : s.bodies)
@@ -86,11 +99,11 @@ void Solver::fillLattice() {
       v.push_back(vel);
       phase.push_back(ph);
     }
-  struct Wall {
+  struct WallSite {
     Vec2 r;
     bool noSlip;
   };
-  std::vector<Wall> walls;
+  std::vector<WallSite> walls;
   const int L = wallLayers_;
   for (int j = -L; j < ny + L; ++j)
     for (int i = -L; i < nx + L; ++i) {
@@ -103,6 +116,15 @@ void Solver::fillLattice() {
         }
       if (wall) walls.push_back({centre(i, j), noSlip});
     }
+  // The solids' wall particles, in layers that follow each surface; those beyond a wall side
+  // are left to the side's lattice (a pillar standing on the floor).
+  auto beyondWallSide = [&](const Vec2& p) {
+    return (p.x() < s.xmin && s.isWall(kLeft)) || (p.x() > s.xmax && s.isWall(kRight)) ||
+           (p.y() < s.ymin && s.isWall(kBottom)) || (p.y() > s.ymax && s.isWall(kTop));
+  };
+  for (const Solid& solid : s.solids)
+    for (const SurfaceParticle& q : solid.surface.wallParticles(s.dx, L))
+      if (!beyondWallSide(q.r)) walls.push_back({q.r, solid.noSlip});
 
   ps_.nFluid = r.size();
   ps_.nWall = walls.size();
@@ -128,8 +150,8 @@ void Solver::fillLattice() {
   }
   wallTangent_.assign(ps_.nWall, Vec2::Zero());
   for (size_t k = 0; k < ps_.nWall; ++k)
-    if (const int side = deepestWall(wetting_.walls(), walls[k].r); side >= 0)
-      wallTangent_[k] = wetting_.walls()[side].tangent;
+    if (const int w = deepestWall(wetting_.walls(), walls[k].r); w >= 0)
+      wallTangent_[k] = wetting_.walls()[w].closest(walls[k].r).tangent;
 }
 
 namespace {
@@ -359,6 +381,7 @@ double Solver::maxWallPenetrationDepth() const {
 double Solver::wallDepth(const Vec2& r) const {
   const Scene& s = scene_;
   double d = 0.0;
+  for (const Solid& solid : s.solids) d = std::max(d, -solid.surface.distance(r));
   if (s.isWall(kLeft)) d = std::max(d, s.xmin - r.x());
   if (s.isWall(kRight)) d = std::max(d, r.x() - s.xmax);
   if (s.isWall(kBottom)) d = std::max(d, s.ymin - r.y());

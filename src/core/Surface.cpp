@@ -63,14 +63,35 @@ SurfacePiece SurfacePiece::polygon(std::vector<Vec2> vertices) {
 SurfacePiece SurfacePiece::circle(const Vec2& centre, double radius) {
   if (!(radius > 0.0)) throw std::invalid_argument("circle: radius " + std::to_string(radius) + ", must be > 0");
   SurfacePiece s;
+  s.kind_ = Kind::Circle;
   s.centre_ = centre;
   s.radius_ = radius;
   s.length_ = 2 * kPi * radius;
   return s;
 }
 
+SurfacePiece SurfacePiece::halfPlane(const Vec2& origin, const Vec2& normal, const Vec2& tangent) {
+  if (std::abs(normal.norm() - 1.0) > 1e-12 || std::abs(tangent.norm() - 1.0) > 1e-12 ||
+      std::abs(normal.dot(tangent)) > 1e-12)
+    throw std::invalid_argument("half-plane: normal " + point(normal) + " and tangent " + point(tangent) +
+                                " must be unit and perpendicular");
+  SurfacePiece s;
+  s.kind_ = Kind::HalfPlane;
+  s.origin_ = origin, s.normal_ = normal, s.tangent_ = tangent;
+  s.offset_ = normal.dot(origin);
+  s.length_ = std::numeric_limits<double>::infinity();
+  return s;
+}
+
 SurfacePoint SurfacePiece::closest(const Vec2& p) const {
   SurfacePoint q;
+  if (kind_ == Kind::HalfPlane) {
+    q.distance = distance(p);
+    q.s = coordinate(p);
+    q.point = at(q.s);
+    q.normal = normal_, q.tangent = tangent_;
+    return q;
+  }
   if (isCircle()) {
     const Vec2 d = p - centre_;
     const double r = d.norm();
@@ -115,6 +136,7 @@ SurfacePoint SurfacePiece::closest(const Vec2& p) const {
 }
 
 Vec2 SurfacePiece::at(double s) const {
+  if (kind_ == Kind::HalfPlane) return origin_ + s * tangent_;
   s = std::fmod(s, length_);
   if (s < 0.0) s += length_;
   if (isCircle()) {
@@ -128,6 +150,7 @@ Vec2 SurfacePiece::at(double s) const {
 }
 
 std::vector<SurfaceParticle> SurfacePiece::wallParticles(double dx, int layers) const {
+  if (kind_ == Kind::HalfPlane) throw std::logic_error("wallParticles: a half-plane's are the domain lattice's");
   std::vector<SurfaceParticle> out;
   auto add = [&](const Vec2& r, int layer) { out.push_back({r, closest(r), layer}); };
   if (isCircle()) {

@@ -9,37 +9,34 @@
 
 namespace droplet_sph {
 
-std::vector<WallSide> wallSides(const Scene& scene) {
-  std::vector<WallSide> out;
+std::vector<Wall> sceneWalls(const Scene& scene) {
+  std::vector<Wall> out;
   for (int side = 0; side < 4; ++side) {
     if (!scene.isWall(side)) continue;
-    WallSide w;
-    w.side = side;
-    switch (side) {
-      case kLeft: w.normal = Vec2(1, 0), w.tangent = Vec2(0, 1), w.surface = scene.xmin; break;
-      case kRight: w.normal = Vec2(-1, 0), w.tangent = Vec2(0, 1), w.surface = scene.xmax; break;
-      case kBottom: w.normal = Vec2(0, 1), w.tangent = Vec2(1, 0), w.surface = scene.ymin; break;
-      case kTop: w.normal = Vec2(0, -1), w.tangent = Vec2(1, 0), w.surface = scene.ymax; break;
-    }
-    out.push_back(w);
+    const bool vertical = side == kLeft || side == kRight;
+    const double at = scene.sideCoordinate(side);
+    const Vec2 origin = vertical ? Vec2(at, 0) : Vec2(0, at), tangent = vertical ? Vec2(0, 1) : Vec2(1, 0);
+    const Vec2 normal = side == kLeft ? Vec2(1, 0) : side == kRight ? Vec2(-1, 0) : side == kBottom ? Vec2(0, 1) : Vec2(0, -1);
+    out.push_back({SurfacePiece::halfPlane(origin, normal, tangent), side});
   }
+  for (const Solid& solid : scene.solids) out.push_back({solid.surface, -1});
   return out;
 }
 
-int nearestWall(const std::vector<WallSide>& walls, const Vec2& p) {
+int nearestWall(const std::vector<Wall>& walls, const Vec2& p) {
   int k = -1;
   for (size_t w = 0; w < walls.size(); ++w)
     if (k < 0 || walls[w].height(p) < walls[k].height(p)) k = static_cast<int>(w);
   return k;
 }
 
-int deepestWall(const std::vector<WallSide>& walls, const Vec2& p) {
+int deepestWall(const std::vector<Wall>& walls, const Vec2& p) {
   const int k = nearestWall(walls, p);
   return k >= 0 && walls[k].height(p) < 0.0 ? k : -1;
 }
 
 std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& scene,
-                                          const std::vector<WallSide>& walls, std::vector<FirstLayer>* layers) {
+                                          const std::vector<Wall>& walls, std::vector<FirstLayer>* layers) {
   const double dx = scene.dx, band = kernelSupportInH(scene.kernel) * scene.h();
   auto nearDomain = [&](const Vec2& p) {
     return p.x() > scene.xmin - band && p.x() < scene.xmax + band && p.y() > scene.ymin - band &&
@@ -54,7 +51,7 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
   std::vector<std::vector<ContactLine>> perWall(walls.size());
 #pragma omp parallel for schedule(dynamic, 1)
   for (size_t k = 0; k < walls.size(); ++k) {
-    const WallSide& w = walls[k];
+    const Wall& w = walls[k];
     std::vector<ContactLine>& lines = perWall[k];
     std::vector<Entry> layer;
     auto consider = [&](size_t i) {
@@ -66,6 +63,9 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
       if (nearDomain(ps.r[i])) consider(i);
     if (layer.empty()) continue;
     std::sort(layer.begin(), layer.end(), [](const Entry& a, const Entry& b) { return a.s < b.s; });
+    // A closed surface: the layer goes on across s = 0 (its first entry again, one length on).
+    const size_t n = layer.size();
+    if (!w.surface.isHalfPlane()) layer.push_back({layer[0].s + w.surface.length(), layer[0].phase});
     const double gap = 2.0 * dx;
     // A single particle of the other phase between two of one phase is noise.
     for (size_t i = 1; i + 1 < layer.size(); ++i)
@@ -74,18 +74,21 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
         layer[i].phase = layer[i - 1].phase;
     size_t liquid = 0;
     for (size_t i = 0; i < layer.size(); ++i) {
-      liquid += layer[i].phase == kLiquid;
+      liquid += i < n && layer[i].phase == kLiquid;
       if (i == 0) continue;
       const Entry &a = layer[i - 1], &b = layer[i];
       if (a.phase == b.phase || b.s - a.s > gap) continue;
       ContactLine cl;
       cl.wall = static_cast<int>(k);
       cl.s = 0.5 * (a.s + b.s);
-      cl.point = w.at(cl.s);
-      cl.towardGas = a.phase == kLiquid ? w.tangent : Vec2(-w.tangent);
+      if (cl.s >= w.surface.length()) cl.s -= w.surface.length();  // closed: back into [0, length)
+      const SurfacePoint q = w.closest(w.at(cl.s));
+      cl.point = q.point;
+      cl.wallNormal = q.normal, cl.wallTangent = q.tangent;
+      cl.towardGas = a.phase == kLiquid ? q.tangent : Vec2(-q.tangent);
       lines.push_back(cl);
     }
-    if (layers) (*layers)[k] = {liquid, layer.size()};
+    if (layers) (*layers)[k] = {liquid, n};
   }
   std::vector<ContactLine> lines;
   for (const auto& l : perWall) lines.insert(lines.end(), l.begin(), l.end());
@@ -99,9 +102,30 @@ int wettedWall(const std::vector<FirstLayer>& layers) {
   return best;
 }
 
-bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
+bool baseExtent(const Scene& scene, const std::vector<Wall>& walls, int k,
                 const std::vector<ContactLine>& lines, double& sMin, double& sMax) {
-  const WallSide& w = walls[k];
+  const Wall& w = walls[k];
+  auto closing = [](const ContactLine* cl) { return cl->towardGas.dot(cl->wallTangent) > 0; };  // gas toward +s
+  if (!w.surface.isHalfPlane()) {
+    // A closed surface: from a line with the liquid toward +s to the next line around the
+    // loop with the gas toward +s (sMax may pass the length).
+    std::vector<const ContactLine*> on;
+    for (const ContactLine& cl : lines)
+      if (cl.wall == k) on.push_back(&cl);
+    std::sort(on.begin(), on.end(), [](const ContactLine* a, const ContactLine* b) { return a->s < b->s; });
+    double best = -1.0;
+    for (size_t i = 0; i < on.size(); ++i) {
+      if (closing(on[i])) continue;
+      for (size_t m = 1; m <= on.size(); ++m) {
+        const ContactLine* c = on[(i + m) % on.size()];
+        if (!closing(c)) continue;
+        const double hi = c->s > on[i]->s ? c->s : c->s + w.surface.length();
+        if (hi - on[i]->s > best) best = hi - on[i]->s, sMin = on[i]->s, sMax = hi;
+        break;
+      }
+    }
+    return best > 0.0;
+  }
   // Ends of the wall along s: a liquid segment open toward one of them reaches it, or,
   // at a symmetry plane, continues in its mirror image.
   const bool alongX = w.side == kBottom || w.side == kTop;
@@ -119,7 +143,7 @@ bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
   auto consider = [&](double lo, double hi) {
     if (hi - lo > best) best = hi - lo, sMin = lo, sMax = hi;
   };
-  const bool gasUp = on.front()->towardGas.dot(w.tangent) > 0;
+  const bool gasUp = on.front()->towardGas.dot(on.front()->wallTangent) > 0;
   size_t i = 0;
   if (gasUp) {  // liquid below the first line: open toward the low end
     const double hi = on[0]->s;
@@ -127,10 +151,10 @@ bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
     i = 1;
   }
   for (; i < on.size(); ++i) {
-    if (on[i]->towardGas.dot(w.tangent) > 0) continue;  // a stray closing line
+    if (on[i]->towardGas.dot(on[i]->wallTangent) > 0) continue;  // a stray closing line
     const double lo = on[i]->s;
     size_t j = i + 1;
-    while (j < on.size() && !(on[j]->towardGas.dot(w.tangent) > 0)) ++j;
+    while (j < on.size() && !(on[j]->towardGas.dot(on[j]->wallTangent) > 0)) ++j;
     if (j < on.size()) {
       consider(lo, on[j]->s);
     } else {  // open toward the high end
@@ -185,7 +209,7 @@ std::string angleRangeNote(const WettingProps& w) {
 
 Wetting::Wetting(const Scene& scene)
     : scene_(scene),
-      walls_(wallSides(scene)),
+      walls_(sceneWalls(scene)),
       law_(scene.wetting.law),
       theta_(scene.wetting.thetaDeg * kPi / 180.0),
       thetaE_(scene.wetting.law == WettingProps::AngleLaw::Kistler ? scene.wetting.thetaEDeg * kPi / 180.0 : NAN),
@@ -220,12 +244,31 @@ double Wetting::lineCapillaryNumber() const {
 }
 
 namespace {
+// The distance from a to b along wall w (around the loop on a closed surface).
+double alongWall(const Wall& w, double a, double b) {
+  const double d = std::abs(a - b);
+  return w.surface.isHalfPlane() ? d : std::min(d, w.surface.length() - d);
+}
+
 // The contact line on wall k nearest to s along the wall, or nullptr.
-const ContactLine* nearestLine(const std::vector<ContactLine>& lines, int k, double s) {
+const ContactLine* nearestLine(const std::vector<ContactLine>& lines, const std::vector<Wall>& walls, int k, double s) {
   const ContactLine* best = nullptr;
   for (const ContactLine& cl : lines)
-    if (cl.wall == k && (!best || std::abs(cl.s - s) < std::abs(best->s - s))) best = &cl;
+    if (cl.wall == k && (!best || alongWall(walls[k], cl.s, s) < alongWall(walls[k], best->s, s))) best = &cl;
   return best;
+}
+
+// On a closed surface with lines: whether the fluid at s is liquid, from the last line at or
+// before s around the loop (liquid after a line with the gas toward -s).
+bool liquidAt(const std::vector<ContactLine>& lines, int k, double s) {
+  const ContactLine *before = nullptr, *last = nullptr;
+  for (const ContactLine& cl : lines) {
+    if (cl.wall != k) continue;
+    if (cl.s <= s && (!before || cl.s > before->s)) before = &cl;
+    if (!last || cl.s > last->s) last = &cl;
+  }
+  const ContactLine* l = before ? before : last;
+  return l && l->towardGas.dot(l->wallTangent) < 0;
 }
 }  // namespace
 
@@ -277,16 +320,25 @@ void Wetting::update(ParticleSet& ps, double time) {
   // Eq. 13 as a half-plane test: a wall particle is liquid if it lies on the liquid side of
   // the extended profile through the nearest triple point of its wall; with no triple point
   // on that wall it takes the wall's first-layer majority (gas when the drop does not touch).
+  // In a solid the straight extension holds within a kernel support of the line: farther off
+  // (other faces, the far side of a cylinder) a wall particle takes the phase over its own
+  // surface point, from the lines around the loop.
+  const double reach2 = std::pow(kernelSupportInH(scene_.kernel) * scene_.h(), 2);
 #pragma omp parallel for schedule(static)
   for (size_t i = ps.wallBegin(); i < ps.ghostBegin(); ++i) {
     const int k = deepestWall(walls_, ps.r[i]);
     if (k < 0) continue;
-    const ContactLine* cl = nearestLine(lines_, k, walls_[k].s(ps.r[i]));
+    const double s = walls_[k].s(ps.r[i]);
+    const ContactLine* cl = nearestLine(lines_, walls_, k, s);
     if (!cl) {
       ps.colour[i] = layers_[k].majority();
       continue;
     }
-    const Vec2 n = cl->normal(walls_[k], lineTheta_[cl - lines_.data()]);
+    if (walls_[k].side < 0 && (ps.r[i] - cl->point).squaredNorm() > reach2) {
+      ps.colour[i] = liquidAt(lines_, k, s) ? kLiquid : kGas;
+      continue;
+    }
+    const Vec2 n = cl->normal(lineTheta_[cl - lines_.data()]);
     ps.colour[i] = (ps.r[i] - cl->point).dot(n) < 0.0 ? kLiquid : kGas;
   }
 }
@@ -306,8 +358,9 @@ void Wetting::correctNormals(ParticleSet& ps) {
     if (ps.gradC[i].norm() < tiny) continue;
     for (size_t k = 0; k < walls_.size(); ++k) {
       if (walls_[k].height(ps.r[i]) >= wp.contactLayers * dx) continue;
-      const ContactLine* cl = nearestLine(lines_, static_cast<int>(k), walls_[k].s(ps.r[i]));
-      if (!cl || std::abs(walls_[k].s(ps.r[i]) - cl->s) > wp.contactWidth * dx) continue;
+      const double s = walls_[k].s(ps.r[i]);
+      const ContactLine* cl = nearestLine(lines_, walls_, static_cast<int>(k), s);
+      if (!cl || alongWall(walls_[k], s, cl->s) > wp.contactWidth * dx) continue;
       zoneLine_[i] = static_cast<int32_t>(cl - lines_.data());  // its wall: lines_[..].wall
       break;
     }
@@ -319,7 +372,7 @@ void Wetting::correctNormals(ParticleSet& ps) {
     for (size_t i = 0; i < ps.nFluid; ++i) {
       const int32_t l = zoneLine_[i];
       if (l < 0 || ps.phase[i] != kLiquid) continue;
-      sumSin[l] += std::abs(ps.gradC[i].dot(walls_[lines_[l].wall].tangent));
+      sumSin[l] += std::abs(ps.gradC[i].dot(lines_[l].wallTangent));
       sumG[l] += ps.gradC[i].norm();
     }
     // Clamped: a line of one or two particles can give any value for a step.
@@ -331,7 +384,7 @@ void Wetting::correctNormals(ParticleSet& ps) {
   for (size_t i = 0; i < ps.nFluid; ++i) {
     const int32_t l = zoneLine_[i];
     if (l < 0) continue;
-    const Vec2 n = lines_[l].normal(walls_[lines_[l].wall], theta_);
+    const Vec2 n = lines_[l].normal(theta_);
     ps.Pi[i] = surfaceStress(alpha * scale[l], ps.gradC[i].norm(), ps.phase[i] == kLiquid ? n : Vec2(-n));
     ps.hasPi[i] = 1;
   }
@@ -352,7 +405,7 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
     if (t.x() == 0.0 && t.y() == 0.0) continue;
     total += t;
     const int k = nearestWall(walls_, ps.r[i]);  // a wall exists: i has wall neighbours
-    if (const ContactLine* cl = nearestLine(lines_, k, walls_[k].s(ps.r[i]))) {
+    if (const ContactLine* cl = nearestLine(lines_, walls_, k, walls_[k].s(ps.r[i]))) {
       traction[cl - lines_.data()] += t;
     } else {
       ps.a[i] -= t / ps.m[i];

@@ -22,7 +22,7 @@ ContactLine line(int wall, double s, bool gasUp) {
   return cl;
 }
 
-int bottomIndex(const std::vector<WallSide>& walls) {
+int bottomIndex(const std::vector<Wall>& walls) {
   for (size_t k = 0; k < walls.size(); ++k)
     if (walls[k].side == kBottom) return static_cast<int>(k);
   return -1;
@@ -32,7 +32,7 @@ int bottomIndex(const std::vector<WallSide>& walls) {
 
 TEST(ContactLines, HalfDropMirrorsAtTheSymmetryPlane) {
   const Scene s = box(BoundaryType::Symmetry);
-  const auto walls = wallSides(s);
+  const auto walls = sceneWalls(s);
   const int b = bottomIndex(walls);
   double lo = 0, hi = 0;
   ASSERT_TRUE(baseExtent(s, walls, b, {line(b, 0.3, true)}, lo, hi));
@@ -48,7 +48,7 @@ TEST(ContactLines, HalfDropMirrorsAtTheSymmetryPlane) {
 
 TEST(ContactLines, FragmentsDoNotCountAndAFullDropHasTwoLines) {
   const Scene s = box(BoundaryType::FreeSlip);
-  const auto walls = wallSides(s);
+  const auto walls = sceneWalls(s);
   const int b = bottomIndex(walls);
   double lo = 0, hi = 0;
   // A full drop from 0.2 to 0.6 and a fragment thrown off to 0.8-0.83.

@@ -48,7 +48,7 @@ struct Diagnostics {
 
   // Wetting (method.md 4), on the wall with the most liquid in its first layer; NaN when
   // no drop touches a wall. Angles in degrees, measured inside the liquid.
-  int wettedWall = -1;               // index into wallSides(scene)
+  int wettedWall = -1;               // index into sceneWalls(scene)
   int contactLines = 0;              // on the wetted wall, inside the domain
   double contactAngleFitDeg = NAN;   // (a) circle fit to the interface above the wall band
   double contactAngleLocalDeg = NAN; // (b) line fit near the triple point, mean of the lines

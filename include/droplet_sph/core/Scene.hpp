@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "droplet_sph/core/Kernels.hpp"
+#include "droplet_sph/core/Surface.hpp"
 #include "droplet_sph/core/Types.hpp"
 
 namespace droplet_sph {
@@ -44,10 +45,11 @@ struct Body {
                                // the half disc (90-degree cap) of the same area, so that D0 = 2 R0
   Vec2 lo = Vec2::Zero(), hi = Vec2::Zero();  // box corners
   Vec2 velocity = Vec2::Zero();
-  // Cap: a circular segment of area `area` on a wall side, meeting it at thetaDeg inside the
-  // liquid (method.md 7): R = sqrt(A / (t - sin t cos t)), its circle's centre R cos t below
-  // the wall surface (above it for t > 90 degrees).
-  int wall = kBottom;
+  // Cap: a circular segment of area `area` on a wall side or a solid's flat face, meeting it
+  // at thetaDeg inside the liquid (method.md 7): R = sqrt(A / (t - sin t cos t)), its circle's
+  // centre R cos t below the wall surface (above it for t > 90 degrees).
+  int wall = kBottom;   // a domain side, or -1: on solids[solid]
+  int solid = -1;
   double area = 0.0, thetaDeg = 90.0;
   Vec2 capCentre = Vec2::Zero(), wallNormal = Vec2::UnitY();  // normal into the fluid
   double capRadius = 0.0;
@@ -61,6 +63,14 @@ struct Body {
     }
     return p.x() >= lo.x() && p.x() < hi.x() && p.y() >= lo.y() && p.y() < hi.y();
   }
+};
+
+// A solid body in the domain (`phase: solid`, issue 14): a wall beside the domain's sides,
+// filled with wall particles in layers that follow its surface (SurfacePiece::wallParticles).
+struct Solid {
+  std::string key;  // "bodies.N": its place in the scene file, for messages
+  SurfacePiece surface;
+  bool noSlip = true;
 };
 
 // Liquid-gas surface tension (paper eqs. 9-10); off when the scene has no
@@ -171,6 +181,7 @@ struct Scene {
   SurfaceTensionProps surfaceTension;
   WettingProps wetting;
   VelocityField velocityField;
+  std::vector<Solid> solids;  // the bodies with phase: solid, in file order
 
   std::optional<double> fixedDt;  // empty: adaptive
   double endTime = 1.0;

@@ -1,6 +1,7 @@
 // The solid-surface abstraction walls of any shape enter through (design.md, "Walls of any
 // shape"; issue 14): one connected piece of a solid's surface, a closed polygon (a wedge,
-// a box, a pillar) or a circle (a fibre, a cylinder), with the solid inside. It answers
+// a box, a pillar), a circle (a fibre, a cylinder), with the solid inside, or a half-plane
+// (a domain side, the solid behind its line). It answers
 // what every wall treatment needs at a point: the signed distance (positive in the fluid),
 // the closest surface point, the normal into the fluid, the tangent and the surface
 // coordinate (arc length, counter-clockwise from the first vertex or from the circle's
@@ -17,7 +18,8 @@ namespace droplet_sph {
 struct SurfacePoint {
   Vec2 point = Vec2::Zero();          // the closest point on the surface
   Vec2 normal = Vec2::UnitY();        // unit, out of the solid (into the fluid)
-  Vec2 tangent = Vec2::UnitX();       // unit, the normal turned by +90 degrees: s grows along it
+  Vec2 tangent = Vec2::UnitX();       // unit, s grows along it (closed pieces: the normal turned by
+                                      // +90 degrees, counter-clockwise around the solid)
   double s = 0.0;                     // surface coordinate of `point`, in [0, length)
   double distance = 0.0;              // signed: > 0 in the fluid, < 0 inside the solid
 };
@@ -37,12 +39,22 @@ class SurfacePiece {
   static SurfacePiece polygon(std::vector<Vec2> vertices);
   // A circle of radius > 0, the solid inside.
   static SurfacePiece circle(const Vec2& centre, double radius);
+  // The solid behind the line through `origin` with unit `normal` (into the fluid), s = the
+  // distance from origin along the unit `tangent` (perpendicular to the normal, either way):
+  // a domain side, s running with its axis. Open: length() is infinite, at(s) not wrapped.
+  static SurfacePiece halfPlane(const Vec2& origin, const Vec2& normal, const Vec2& tangent);
 
   SurfacePoint closest(const Vec2& p) const;
+  // closest(p).distance and closest(p).s; a half-plane's without the rest.
+  double distance(const Vec2& p) const { return kind_ == Kind::HalfPlane ? normal_.dot(p) - offset_ : closest(p).distance; }
+  double coordinate(const Vec2& p) const { return kind_ == Kind::HalfPlane ? tangent_.dot(p - origin_) : closest(p).s; }
   double length() const { return length_; }
-  // The surface point at coordinate s (wrapped into [0, length)).
+  // The surface point at coordinate s (wrapped into [0, length) on a closed piece).
   Vec2 at(double s) const;
-  bool isCircle() const { return radius_ > 0.0; }
+  bool isCircle() const { return kind_ == Kind::Circle; }
+  bool isHalfPlane() const { return kind_ == Kind::HalfPlane; }
+  const Vec2& centre() const { return centre_; }  // circle
+  double radius() const { return radius_; }       // circle
   const std::vector<Vec2>& vertices() const { return vertices_; }
 
   // Wall particles filling the solid from its surface to depth layers * dx: layer k lies at
@@ -51,13 +63,18 @@ class SurfacePiece {
   // deeper layers shorten, and a particle that comes closer than dx/2 to another of its
   // layer is left out; where the solid is reflex (a groove's bottom) each layer follows a
   // circular arc of its depth around the vertex. A circle is filled to its centre at most.
+  // Closed pieces only (a half-plane's particles are the domain lattice's: Solver).
   std::vector<SurfaceParticle> wallParticles(double dx, int layers) const;
 
  private:
+  enum class Kind { Polygon, Circle, HalfPlane };
+  Kind kind_ = Kind::Polygon;
   std::vector<Vec2> vertices_;  // polygon
   std::vector<double> start_;   // surface coordinate of each vertex
   Vec2 centre_ = Vec2::Zero();  // circle
   double radius_ = 0.0;
+  Vec2 origin_ = Vec2::Zero(), normal_ = Vec2::UnitY(), tangent_ = Vec2::UnitX();  // half-plane
+  double offset_ = 0.0;  // normal . origin
   double length_ = 0.0;
 };
 

@@ -13,33 +13,35 @@
 
 #include "droplet_sph/core/ParticleSet.hpp"
 #include "droplet_sph/core/Scene.hpp"
+#include "droplet_sph/core/Surface.hpp"
 
 namespace droplet_sph {
 
-// One wall side: its surface line, the normal into the fluid, and the tangent along it.
-struct WallSide {
-  int side = kBottom;
-  Vec2 normal = Vec2::UnitY();   // into the fluid
-  Vec2 tangent = Vec2::UnitX();  // s grows along it
-  double surface = 0.0;          // coordinate of the wall surface along its axis
-  double height(const Vec2& p) const { return normal.dot(p) - normal.dot(origin()); }  // above the surface
-  double s(const Vec2& p) const { return tangent.dot(p); }
-  Vec2 origin() const { return side == kLeft || side == kRight ? Vec2(surface, 0) : Vec2(0, surface); }
-  Vec2 at(double s) const { return origin() + s * tangent; }
+// One wall the fluid meets: a piece of solid surface (Surface.hpp), today a domain side.
+struct Wall {
+  SurfacePiece surface = SurfacePiece::halfPlane(Vec2::Zero(), Vec2::UnitY(), Vec2::UnitX());
+  int side = -1;  // the domain side it is (kLeft ...), -1 for a body
+  double height(const Vec2& p) const { return surface.distance(p); }  // above the surface
+  double s(const Vec2& p) const { return surface.coordinate(p); }     // along it
+  Vec2 at(double s) const { return surface.at(s); }
+  SurfacePoint closest(const Vec2& p) const { return surface.closest(p); }
 };
-std::vector<WallSide> wallSides(const Scene& scene);
+// The scene's walls: its wall sides, s running with the side's axis (+x or +y).
+std::vector<Wall> sceneWalls(const Scene& scene);
 // The wall p lies nearest to, the least height above it (index into walls), -1 if there is none.
-int nearestWall(const std::vector<WallSide>& walls, const Vec2& p);
+int nearestWall(const std::vector<Wall>& walls, const Vec2& p);
 // The wall that p lies deepest behind (index into walls), -1 if it is behind none.
-int deepestWall(const std::vector<WallSide>& walls, const Vec2& p);
+int deepestWall(const std::vector<Wall>& walls, const Vec2& p);
 
 struct ContactLine {
   int wall = 0;                       // index into the wall sides
   double s = 0.0;                     // position along the wall
   Vec2 point = Vec2::Zero();          // the triple point, on the wall surface
   Vec2 towardGas = Vec2::UnitX();     // wall tangent pointing from the liquid to the gas
-  Vec2 normal(const WallSide& w, double theta) const {  // eq. 12: liquid-to-gas interface normal
-    return w.normal * std::cos(theta) + towardGas * std::sin(theta);
+  Vec2 wallNormal = Vec2::UnitY();    // the wall's at the point, into the fluid
+  Vec2 wallTangent = Vec2::UnitX();   // the wall's at the point: s grows along it
+  Vec2 normal(double theta) const {   // eq. 12: liquid-to-gas interface normal
+    return wallNormal * std::cos(theta) + towardGas * std::sin(theta);
   }
 };
 
@@ -55,7 +57,7 @@ struct FirstLayer {
 // Ghosts count only within the kernel support outside the domain: the solver may keep
 // images a little farther out (its neighbour-list skin), and they must not change the result.
 std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& scene,
-                                          const std::vector<WallSide>& walls,
+                                          const std::vector<Wall>& walls,
                                           std::vector<FirstLayer>* layers = nullptr);
 
 // The wall with the most liquid in its first layer (-1 if none has any).
@@ -65,7 +67,7 @@ int wettedWall(const std::vector<FirstLayer>& layers);
 // contact lines (ghost images included), so that small fragments and droplets thrown off
 // the drop do not count. A segment open toward a symmetry plane continues in its mirror
 // image (a half drop); open toward a wall, it reaches that wall. False without lines.
-bool baseExtent(const Scene& scene, const std::vector<WallSide>& walls, int k,
+bool baseExtent(const Scene& scene, const std::vector<Wall>& walls, int k,
                 const std::vector<ContactLine>& lines, double& sMin, double& sMax);
 
 // The theta_D the corrected model reaches within 3 degrees (bench/angle_range.sh at 0.5/30
@@ -153,7 +155,7 @@ public:
   // Kistler's law on both ends; needs closure LineForce.
   void setHysteresis(double thetaR, double thetaA, bool kistler);
 
-  const std::vector<WallSide>& walls() const { return walls_; }
+  const std::vector<Wall>& walls() const { return walls_; }
   const std::vector<ContactLine>& contactLines() const { return lines_; }
   double thetaD() const { return theta_; }  // radians (hysteresis: the mean of the lines')
   // A fixed theta_D (radians) from now on.
@@ -181,7 +183,7 @@ public:
 
 private:
   const Scene& scene_;
-  std::vector<WallSide> walls_;
+  std::vector<Wall> walls_;
   std::vector<ContactLine> lines_;
   std::vector<FirstLayer> layers_;
   // Per fluid particle: the index of the contact line whose eq. 12 zone holds it, or -1.

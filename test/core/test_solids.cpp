@@ -1,0 +1,187 @@
+// Solid bodies (issue 14): scene keys and their errors, the wall particles the solver makes
+// from a solid's surface, and contact lines found along it (arc length), a closed surface's
+// base across s = 0 included.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "droplet_sph/core/Scene.hpp"
+#include "droplet_sph/core/Solver.hpp"
+#include "droplet_sph/core/Wetting.hpp"
+
+using namespace droplet_sph;
+
+namespace {
+
+// A 1 x 1 box at dx = 0.025, a solid slab (0.6 x 0.2) in it, a 90-degree cap (R = 0.1784)
+// standing on the middle of the slab's top face (s = 0.6 + 0.2 + 0.3).
+const char* kSlab = R"(
+name: slab
+domain: {xmin: 0, xmax: 1, ymin: 0, ymax: 1}
+resolution: {dx: 0.5/20, kernel: quintic, h_over_dx: 1.0}
+boundaries: {left: free_slip, right: free_slip, bottom: free_slip, top: free_slip}
+phases:
+  liquid: {rho0: 1, mu: 0.15, c0: 20, background: 100}
+  gas: {rho0: 1, mu: 0.15, c0: 20, background: 100}
+fill: gas
+bodies:
+  - {shape: box, phase: solid, min: [0.2, 0.2], max: [0.8, 0.4]}
+  - {shape: cap, phase: liquid, wall: bodies.0, at: 1.1, area: 0.05, theta_deg: 90}
+surface_tension: {alpha: 1}
+wetting: {model: corrected, closure: line_force, theta_deg: 60}
+time: {dt: adaptive, end: 0.1}
+output: {interval: 0.01, frame_interval: 0.05}
+)";
+
+// The slab scene with its first body's line replaced (when `body0` is given).
+std::string slabWith(const std::string& body0) {
+  std::string text = kSlab;
+  const std::string old = "  - {shape: box, phase: solid, min: [0.2, 0.2], max: [0.8, 0.4]}";
+  if (!body0.empty()) text.replace(text.find(old), old.size(), "  - " + body0);
+  return text;
+}
+
+std::string loadError(const Overrides& sets, const std::string& body0 = "", const std::string& body1 = "") {
+  std::string text = slabWith(body0);
+  if (!body1.empty()) {
+    const std::string old = "  - {shape: cap, phase: liquid, wall: bodies.0, at: 1.1, area: 0.05, theta_deg: 90}";
+    text.replace(text.find(old), old.size(), "  - " + body1);
+  }
+  try {
+    loadSceneText(text, sets);
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+  return "(no error)";
+}
+
+}  // namespace
+
+TEST(Solids, KeysLoadAndBoxesTurnAboutAPoint) {
+  const Scene s = loadSceneText(kSlab);
+  ASSERT_EQ(s.solids.size(), 1u);
+  EXPECT_EQ(s.solids[0].key, "bodies.0");
+  EXPECT_TRUE(s.solids[0].noSlip);
+  ASSERT_EQ(s.bodies.size(), 1u);  // the cap; the solid is not a fluid body
+  EXPECT_NEAR(s.bodies[0].center.x(), 0.5, 1e-12);
+  EXPECT_NEAR(s.bodies[0].center.y(), 0.4, 1e-12);
+  // Turned by 30 degrees about the top face's middle: that point stays, the face's normal turns.
+  const Scene t = loadSceneText(kSlab, {{"bodies.0.rotate_deg", "30"}, {"bodies.0.about", "[0.5, 0.4]"}});
+  const SurfacePoint q = t.solids[0].surface.closest(Vec2(0.5, 0.4) + 0.05 * Vec2(-0.5, std::sqrt(0.75)));
+  EXPECT_NEAR(q.distance, 0.05, 1e-12);
+  EXPECT_NEAR(q.normal.x(), -0.5, 1e-12);
+  EXPECT_NEAR(q.normal.y(), std::sqrt(0.75), 1e-12);
+  EXPECT_NEAR(t.bodies[0].wallNormal.x(), -0.5, 1e-12);  // the cap stands on the turned face
+  EXPECT_FALSE(loadSceneText(kSlab, {{"bodies.0.wall", "free_slip"}}).solids[0].noSlip);
+}
+
+// Each bad input: a one-line SceneError naming the key and what is allowed.
+TEST(Solids, BadInputIsRejectedWithOneLine) {
+  struct Bad {
+    const char* what;
+    Overrides sets;
+    std::vector<const char*> mustContain;
+    std::string body0 = "", body1 = "";  // replacements of the two bodies' lines
+  };
+  const char* poly = "{shape: polygon, phase: solid, vertices: [[0.2, 0.2], [0.8, 0.2], [0.8, 0.4], [0.2, 0.4]]}";
+  const std::vector<Bad> cases = {
+      {"crossing edges", {}, {"bodies.0.vertices", "cross"},
+       "{shape: polygon, phase: solid, vertices: [[0.2, 0.2], [0.8, 0.2], [0.3, 0.4], [0.7, 0.4]]}"},
+      {"clockwise", {}, {"bodies.0.vertices", "counter-clockwise"},
+       "{shape: polygon, phase: solid, vertices: [[0.2, 0.2], [0.2, 0.4], [0.8, 0.4], [0.8, 0.2]]}"},
+      {"vertex not a point", {}, {"bodies.0.vertices.1", "two numbers"},
+       "{shape: polygon, phase: solid, vertices: [[0.2, 0.2], [0.8], [0.8, 0.4]]}"},
+      {"edge under dx", {}, {"bodies.0.vertices", "under dx"},
+       "{shape: polygon, phase: solid, vertices: [[0.2, 0.2], [0.8, 0.2], [0.8, 0.4], [0.79, 0.4], [0.2, 0.4]]}"},
+      {"outside the domain", {{"bodies.0.min", "[-0.1, 0.2]"}}, {"bodies.0", "inside the domain"}},
+      {"near a periodic side", {{"boundaries.left", "periodic"}, {"boundaries.right", "periodic"}, {"bodies.0.min", "[0.05, 0.2]"}},
+       {"bodies.0", "left side (periodic)", "kernel support"}},
+      {"thinner than 2 dx", {{"bodies.0.max", "[0.8, 0.23]"}}, {"bodies.0.max", "2 dx"}},
+      {"fluid body in the solid", {}, {"liquid body overlaps the solid bodies.0"}, poly,
+       "{shape: circle, phase: liquid, center: [0.5, 0.45], radius: 0.1}"},
+      {"cap on an unknown wall", {{"bodies.1.wall", "bodies.7"}}, {"bodies.1.wall", "bodies.0"}},
+      {"cap base off the face", {{"bodies.1.at", "1.35"}}, {"bodies.1.at", "flat face"}},
+      {"cap coordinate off the surface", {{"bodies.1.at", "2"}}, {"bodies.1.at", "allowed range"}},
+      {"solid cap", {{"bodies.1.phase", "solid"}}, {"bodies.1.shape", "circle, box or polygon"}},
+      {"fluid polygon", {{"bodies.0.phase", "liquid"}}, {"bodies.0.shape", "phase: solid"}, poly},
+      {"bad wall type", {{"bodies.0.wall", "sticky"}}, {"bodies.0.wall", "no_slip"}},
+  };
+  for (const Bad& b : cases) {
+    const std::string msg = loadError(b.sets, b.body0, b.body1);
+    EXPECT_EQ(msg.find('\n'), std::string::npos) << b.what << ": " << msg;
+    for (const char* part : b.mustContain) EXPECT_NE(msg.find(part), std::string::npos) << b.what << ": " << msg;
+  }
+}
+
+// The solver's particles: no fluid inside the slab, its wall particles in surface-following
+// layers (3 for the quintic kernel at h = dx), and the cap's two contact lines found on the
+// slab's top face at the base ends, with the face's normal - also when the slab is turned.
+TEST(Solids, SolverMakesWallsAndFindsLinesAlongTheSurface) {
+  for (double turn : {0.0, 30.0}) {
+    const Scene scene = loadSceneText(kSlab, {{"bodies.0.rotate_deg", std::to_string(turn)}, {"bodies.0.about", "[0.5, 0.4]"}});
+    Solver solver(scene);
+    const ParticleSet& ps = solver.particles();
+    const SurfacePiece& slab = scene.solids[0].surface;
+    for (size_t i = 0; i < ps.nFluid; ++i) ASSERT_GT(slab.distance(ps.r[i]), 0.0) << i;
+    size_t inSlab = 0;
+    for (size_t w = ps.wallBegin(); w < ps.ghostBegin(); ++w) {
+      const double d = slab.distance(ps.r[w]);
+      if (d >= 0) continue;
+      ++inSlab;
+      // Layer k at depth (k + 1/2) dx: within dx/4 of one of them, none deeper than 3 dx.
+      const double k = -d / scene.dx - 0.5;
+      EXPECT_NEAR(k, std::round(k), 0.25 + 1e-9) << turn;
+      EXPECT_LT(-d, 3 * scene.dx) << turn;
+    }
+    // Layer k follows the rectangle at depth d = (k + 1/2) dx, perimeter 1.6 - 8 d: 60 + 52 + 44
+    // particles at dx apart; a corner may take one more or less per layer.
+    EXPECT_NEAR(double(inSlab), 156.0, 4.0) << turn;
+    const auto walls = sceneWalls(scene);
+    ASSERT_EQ(walls.size(), 5u);  // four sides, then the slab
+    EXPECT_EQ(walls[4].side, -1);
+    const std::vector<ContactLine> lines = findContactLines(ps, scene, walls);
+    std::vector<const ContactLine*> onSlab;
+    for (const ContactLine& cl : lines)
+      if (cl.wall == 4) onSlab.push_back(&cl);
+    ASSERT_EQ(onSlab.size(), 2u) << turn;
+    const double R = scene.bodies[0].capRadius, t = turn * kPi / 180;
+    for (const ContactLine* cl : onSlab) {
+      // The base ends at s = 1.1 -+ R, to half a spacing of the lattice that cut the cap.
+      EXPECT_NEAR(std::abs(cl->s - 1.1), R, 0.5 * scene.dx + 1e-9) << turn;
+      EXPECT_NEAR(cl->wallNormal.x(), -std::sin(t), 1e-12);
+      EXPECT_NEAR(cl->wallNormal.y(), std::cos(t), 1e-12);
+      // The top face runs toward -x (counter-clockwise around the slab): past the middle
+      // (s > 1.1) the gas lies toward +s.
+      EXPECT_NEAR(cl->towardGas.dot(cl->wallTangent), cl->s > 1.1 ? 1.0 : -1.0, 1e-12) << "s = " << cl->s;
+    }
+    double lo = 0, hi = 0;
+    ASSERT_TRUE(baseExtent(scene, walls, 4, lines, lo, hi));
+    EXPECT_NEAR(0.5 * (hi - lo), R, 0.5 * scene.dx + 1e-9);
+  }
+}
+
+// On a closed surface the wetted base may straddle s = 0: a cap over a circle's +x point.
+TEST(Solids, BaseOnAClosedSurfaceWrapsAroundSEqualsZero) {
+  Scene s;
+  s.xmin = 0, s.xmax = 1, s.ymin = 0, s.ymax = 1;
+  s.boundary = {BoundaryType::Periodic, BoundaryType::Periodic, BoundaryType::Periodic, BoundaryType::Periodic};
+  s.solids.push_back({"bodies.0", SurfacePiece::circle(Vec2(0.5, 0.5), 0.2), true});
+  const auto walls = sceneWalls(s);  // no wall sides: the circle only
+  ASSERT_EQ(walls.size(), 1u);
+  const double L = walls[0].surface.length();
+  auto line = [&](double at, bool gasTowardPlusS) {
+    const SurfacePoint q = walls[0].closest(walls[0].at(at));
+    ContactLine cl;
+    cl.wall = 0, cl.s = at, cl.point = q.point, cl.wallNormal = q.normal, cl.wallTangent = q.tangent;
+    cl.towardGas = gasTowardPlusS ? q.tangent : Vec2(-q.tangent);
+    return cl;
+  };
+  double lo = 0, hi = 0;
+  // The liquid from s = L - 0.1 on, around through 0, to s = 0.1.
+  ASSERT_TRUE(baseExtent(s, walls, 0, {line(0.1, true), line(L - 0.1, false)}, lo, hi));
+  EXPECT_NEAR(lo, L - 0.1, 1e-12);
+  EXPECT_NEAR(hi, L + 0.1, 1e-12);
+  // The other way round: the liquid from 0.1 to L - 0.1.
+  ASSERT_TRUE(baseExtent(s, walls, 0, {line(0.1, false), line(L - 0.1, true)}, lo, hi));
+  EXPECT_NEAR(hi - lo, L - 0.2, 1e-12);
+}
