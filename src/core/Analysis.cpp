@@ -196,6 +196,33 @@ Cap exactCornerCap(double area, double theta) {
   return {R, R * L, R * L};  // the arc's highest point in the quadrant is on the walls
 }
 
+double cylinderCapDistance(double R, double Rs, double theta) {
+  return std::sqrt(Rs * Rs + R * R - 2 * R * Rs * std::cos(theta));
+}
+
+namespace {
+// The part of a disc of radius R outside a disc of radius Rs whose centre is d away.
+double discOutside(double R, double Rs, double d) {
+  if (d >= R + Rs) return kPi * R * R;
+  if (d <= std::abs(R - Rs)) return R > Rs ? kPi * (R * R - Rs * Rs) : 0.0;
+  const double a = std::acos(std::clamp((d * d + R * R - Rs * Rs) / (2 * d * R), -1.0, 1.0));
+  const double b = std::acos(std::clamp((d * d + Rs * Rs - R * R) / (2 * d * Rs), -1.0, 1.0));
+  const double lens = R * R * (a - 0.5 * std::sin(2 * a)) + Rs * Rs * (b - 0.5 * std::sin(2 * b));
+  return kPi * R * R - lens;
+}
+}  // namespace
+
+Cap exactCylinderCap(double area, double Rs, double theta) {
+  auto liquid = [&](double R) { return discOutside(R, Rs, cylinderCapDistance(R, Rs, theta)); };
+  // The liquid grows with R at a fixed angle: bracket, then bisect to round-off.
+  double lo = 0.0, hi = std::sqrt(area / kPi) + Rs;
+  while (liquid(hi) < area) hi *= 2;
+  for (int k = 0; k < 200 && hi - lo > 1e-15 * hi; ++k) (liquid(0.5 * (lo + hi)) < area ? lo : hi) = 0.5 * (lo + hi);
+  const double R = 0.5 * (lo + hi), d = cylinderCapDistance(R, Rs, theta);
+  const double phi = std::acos(std::clamp((Rs * Rs + d * d - R * R) / (2 * Rs * d), -1.0, 1.0));
+  return {R, 2 * Rs * phi, d + R - Rs};
+}
+
 double maxSpreadEq15(double We, double Re, double theta, bool thinFilm) {
   const double pi = kPi, num = pi / 8 * We + pi, wetting = 1.0 - std::cos(theta);
   // residual(D) = D (surface + viscous terms) - (kinetic + surface energy before impact)
@@ -267,7 +294,11 @@ void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history,
       corner |= scene.isWall(sx) && scene.isWall(sy) &&
                 std::abs(drop.center.x() - scene.sideCoordinate(sx)) < 0.5 * scene.dx &&
                 std::abs(drop.center.y() - scene.sideCoordinate(sy)) < 0.5 * scene.dx;
-  const Cap cap = corner ? exactCornerCap(area, theta) : exactCap(area, theta);
+  // A cap standing on a circular solid: the exact drop on a cylinder.
+  const bool onCylinder = drop.shape == Body::Shape::Cap && drop.solid >= 0 && scene.solids[drop.solid].surface.isCircle();
+  const Cap cap = onCylinder ? exactCylinderCap(area, scene.solids[drop.solid].surface.radius(), theta)
+                  : corner   ? exactCornerCap(area, theta)
+                             : exactCap(area, theta);
   const double deg = 180.0 / kPi;
   m.push_back({"contact_angle_fit_deg", meanFrom(history, from, [](const Diagnostics& d) { return d.contactAngleFitDeg; })});
   m.push_back({"contact_angle_local_deg", meanFrom(history, from, [](const Diagnostics& d) { return d.contactAngleLocalDeg; })});

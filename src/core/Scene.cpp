@@ -1,5 +1,7 @@
 #include "droplet_sph/core/Scene.hpp"
 
+#include "droplet_sph/core/Analysis.hpp"
+
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Geometry>
@@ -267,6 +269,18 @@ void readCap(const Scene& s, MapReader& r, Body& b) {
     const double surface = s.sideCoordinate(b.wall);
     b.center = alongX ? Vec2(at, surface) : Vec2(surface, at);
     across = alongX ? s.height() : s.width();
+  } else if (s.solids[b.solid].surface.isCircle()) {  // on a cylinder: the exact drop there
+    const SurfacePiece& piece = s.solids[b.solid].surface;
+    const double at = r.number("at", std::nullopt, 0, piece.length());
+    const SurfacePoint q = piece.closest(piece.at(at));
+    const Cap cap = exactCylinderCap(b.area, piece.radius(), t);
+    b.center = q.point, b.wallNormal = q.normal, b.onCircle = true;
+    b.capRadius = cap.radius;
+    b.capCentre = piece.centre() + cylinderCapDistance(cap.radius, piece.radius(), t) * q.normal;
+    b.radius = std::sqrt(2.0 * b.area / kPi);
+    if (cap.wetted < 4 * s.dx)
+      fail(r.key("area"), r.child("area"), "the cap's wetted arc " + num(cap.wetted) + " must be at least 4 dx = " + num(4 * s.dx));
+    return;
   } else {  // on a solid: `at` is the surface coordinate (arc length) of the base's middle
     const SurfacePiece& piece = s.solids[b.solid].surface;
     const double at = r.number("at", std::nullopt, 0, piece.length());
@@ -488,7 +502,9 @@ Scene buildScene(const YAML::Node& root) {
   // A fluid body may not reach into a solid (the fill may: the solid takes its place). Tested
   // on the lattice the solver fills, with dx / 2 of slack for a cap standing on a face.
   for (size_t b = 0; b < s.bodies.size(); ++b)
-    for (const Solid& solid : s.solids) {
+    for (size_t k = 0; k < s.solids.size(); ++k) {
+      const Solid& solid = s.solids[k];
+      if (s.bodies[b].onCircle && s.bodies[b].solid == static_cast<int>(k)) continue;  // wraps its cylinder by design
       const int nx = static_cast<int>(std::lround(s.width() / s.dx)), ny = static_cast<int>(std::lround(s.height() / s.dx));
       for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {

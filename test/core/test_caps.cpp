@@ -45,3 +45,30 @@ TEST(Caps, CornerAt60MatchesQuadrature) {
   // Below 45 degrees the liquid fills the corner: no drop shape.
   EXPECT_TRUE(std::isnan(exactCornerCap(0.1, 40 * kRad).radius));
 }
+
+// The drop on a cylinder (issue 14, config/scenes/cylinder.yaml): as the cylinder grows it
+// becomes the flat cap; at any size the shape's area, counted independently on a fine grid
+// (the drop's disc outside the solid's; 2000^2 cells of the drop's bounding box, error ~1e-4),
+// is the one asked for, and the circles meet at theta (the law of cosines, round-off).
+TEST(Caps, CylinderCapTendsToTheFlatOneAndHoldsItsArea) {
+  for (double deg : {60.0, 90.0, 120.0}) {
+    const Cap flat = exactCap(kHalfDrop, deg * kRad), big = exactCylinderCap(kHalfDrop, 1e4, deg * kRad);
+    EXPECT_NEAR(big.radius / flat.radius, 1.0, 1e-4) << deg;
+    EXPECT_NEAR(big.wetted / flat.wetted, 1.0, 1e-4) << deg;
+    EXPECT_NEAR(big.height / flat.height, 1.0, 1e-4) << deg;
+    const double Rs = 0.2;
+    const Cap c = exactCylinderCap(kHalfDrop, Rs, deg * kRad);
+    const double d = cylinderCapDistance(c.radius, Rs, deg * kRad);
+    EXPECT_NEAR((Rs * Rs + c.radius * c.radius - d * d) / (2 * Rs * c.radius), std::cos(deg * kRad), 1e-12) << deg;
+    const int n = 2000;
+    const double h = 2 * c.radius / n;
+    double area = 0.0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const double x = -c.radius + (i + 0.5) * h, y = d - c.radius + (j + 0.5) * h;  // solid centre at 0
+        if (x * x + (y - d) * (y - d) < c.radius * c.radius && x * x + y * y >= Rs * Rs) area += h * h;
+      }
+    EXPECT_NEAR(area / kHalfDrop, 1.0, 1e-3) << deg;
+    EXPECT_NEAR(c.height, d + c.radius - Rs, 1e-12);
+  }
+}

@@ -66,6 +66,15 @@ Cap exactCap(double area, double theta);
 // unit disc inside the quadrant. Only for theta > 45 degrees (the disc covers the corner);
 // NaN fields below, where the liquid fills the corner instead (Concus-Finn).
 Cap exactCornerCap(double area, double theta);
+// On a circular solid of radius Rs (a fibre, a cylinder; issue 14): the drop's circle
+// (radius R, centre d from the solid's) meets it at theta inside the liquid, so
+// d^2 = Rs^2 + R^2 - 2 R Rs cos theta, and the liquid is the part of the drop's disc outside
+// the solid: A = pi R^2 - lens(R, Rs, d), R found by bisection. Wetted: the arc 2 Rs phi,
+// cos phi = (Rs^2 + d^2 - R^2) / (2 Rs d); height above the solid d + R - Rs. The flat cap as
+// Rs grows.
+Cap exactCylinderCap(double area, double solidRadius, double theta);
+// The drop's circle centre distance d of that shape (for placing it).
+double cylinderCapDistance(double R, double solidRadius, double theta);
 
 // Paper eq. 15 (Farrokhpanah's 2D energy balance after Mao et al.): the maximum spread
 // D_max/D0 of a drop impacting at Weber number We = rho U^2 D0 / alpha and Reynolds number

@@ -49,16 +49,18 @@ struct Body {
   // at thetaDeg inside the liquid (method.md 7): R = sqrt(A / (t - sin t cos t)), its circle's
   // centre R cos t below the wall surface (above it for t > 90 degrees).
   int wall = kBottom;   // a domain side, or -1: on solids[solid]
-  int solid = -1;
+  int solid = -1;       // on a circular solid the liquid is the drop's disc outside it
+                        // (exactCylinderCap), not cut by the tangent at the base's middle
   double area = 0.0, thetaDeg = 90.0;
   Vec2 capCentre = Vec2::Zero(), wallNormal = Vec2::UnitY();  // normal into the fluid
   double capRadius = 0.0;
+  bool onCircle = false;  // a cap on a circular solid (the solid's sites hold no fluid)
 
   bool contains(const Vec2& p) const {
     switch (shape) {
       case Shape::Circle: return (p - center).squaredNorm() < radius * radius;
       case Shape::Cap:
-        return (p - capCentre).squaredNorm() < capRadius * capRadius && wallNormal.dot(p - center) > 0.0;
+        return (p - capCentre).squaredNorm() < capRadius * capRadius && (onCircle || wallNormal.dot(p - center) > 0.0);
       case Shape::Box: break;
     }
     return p.x() >= lo.x() && p.x() < hi.x() && p.y() >= lo.y() && p.y() < hi.y();
