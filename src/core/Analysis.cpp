@@ -252,6 +252,11 @@ double targetContactAngle(const Scene& scene) {
     case WettingProps::Model::Corrected:
       // Under hysteresis any angle of the window is a rest: no single target.
       if (scene.wetting.hysteresis()) break;
+      // A drop on a body with its own wettability: the body's angle under the base's middle.
+      if (const Body* d = scene.drop(); d && d->shape == Body::Shape::Cap && d->solid >= 0) {
+        const Solid& solid = scene.solids[d->solid];
+        return solid.thetaAtDeg(solid.surface.closest(d->center).s, scene.wetting.thetaDeg) * kPi / 180.0;
+      }
       return (scene.wetting.law == WettingProps::AngleLaw::Kistler ? scene.wetting.thetaEDeg : scene.wetting.thetaDeg) *
              kPi / 180.0;
     case WettingProps::Model::ThreePhase: return scene.wetting.youngAngle(scene.surfaceTension.alpha);

@@ -366,6 +366,23 @@ Solid readSolid(const Scene& s, MapReader& r, const std::string& shape, const st
          "the body [" + num(lo.x()) + ", " + num(hi.x()) + "] x [" + num(lo.y()) + ", " + num(hi.y()) +
              "] must lie inside the domain [" + num(s.xmin) + ", " + num(s.xmax) + "] x [" + num(s.ymin) + ", " +
              num(s.ymax) + "]");
+  solid.thetaDeg = r.number("theta_deg", std::nan(""), 0, 180, true, true);
+  if (r.has("segments")) {
+    const YAML::Node list = r.child("segments");
+    if (!list.IsSequence()) fail(r.key("segments"), list, "must be a list of {from, to, theta_deg}");
+    for (size_t i = 0; i < list.size(); ++i) {
+      MapReader g(list[i], r.key("segments") + "." + std::to_string(i));
+      const double L = solid.surface.length();
+      Solid::Segment seg;
+      seg.from = g.number("from", std::nullopt, 0, L);
+      seg.to = g.number("to", std::nullopt, 0, L);
+      if (seg.to <= seg.from)
+        fail(g.key("to"), g.child("to"), "must exceed from = " + num(seg.from) + " (the surface coordinate runs 0 to " + num(L) + ")");
+      seg.thetaDeg = g.number("theta_deg", std::nullopt, 0, 180, true, true);
+      g.rejectUnknown();
+      solid.segments.push_back(seg);
+    }
+  }
   const double support = kernelSupportInH(s.kernel) * s.h();
   const double gap[4] = {lo.x() - s.xmin, s.xmax - hi.x(), lo.y() - s.ymin, s.ymax - hi.y()};
   for (int side = 0; side < 4; ++side)
@@ -582,6 +599,10 @@ Scene buildScene(const YAML::Node& root) {
     wp.bandScaling = w.flag("band_scaling", false);
     w.rejectUnknown();
   }
+  for (const Solid& solid : s.solids)
+    if (solid.ownWettability() &&
+        (s.wetting.model != WettingProps::Model::Corrected || s.wetting.law != WettingProps::AngleLaw::Static))
+      throw SceneError("scene: " + solid.key + ": a body's own theta_deg or segments need wetting.model corrected with angle_law static");
   if (top.has("velocity_field")) {
     MapReader vf(top.child("velocity_field"), "velocity_field");
     vf.text("type", std::nullopt, {"mode2_eq14"});

@@ -19,7 +19,7 @@ std::vector<Wall> sceneWalls(const Scene& scene) {
     const Vec2 normal = side == kLeft ? Vec2(1, 0) : side == kRight ? Vec2(-1, 0) : side == kBottom ? Vec2(0, 1) : Vec2(0, -1);
     out.push_back({SurfacePiece::halfPlane(origin, normal, tangent), side});
   }
-  for (const Solid& solid : scene.solids) out.push_back({solid.surface, -1});
+  for (size_t k = 0; k < scene.solids.size(); ++k) out.push_back({scene.solids[k].surface, -1, static_cast<int>(k)});
   return out;
 }
 
@@ -290,6 +290,10 @@ void Wetting::update(ParticleSet& ps, double time) {
   updateWindow();
   // Each line's theta_D: the law's, or under hysteresis the static friction of lineThetas().
   lineTheta_.assign(lines_.size(), theta_);
+  // A body's own wettability (static law): the angle of its surface at each line.
+  for (size_t l = 0; l < lines_.size(); ++l)
+    if (const int b = walls_[lines_[l].wall].solid; b >= 0 && scene_.solids[b].ownWettability())
+      lineTheta_[l] = scene_.solids[b].thetaAtDeg(lines_[l].s, theta_ * 180.0 / kPi) * kPi / 180.0;
   if (std::isfinite(thetaAdv_)) {
     const double alpha = scene_.surfaceTension.alpha, k = wp.pinningStiffness * alpha / scene_.dx;
     const double fAdv = alpha * std::cos(thetaAdv_), fRec = alpha * std::cos(thetaRec_);
@@ -384,7 +388,7 @@ void Wetting::correctNormals(ParticleSet& ps) {
   for (size_t i = 0; i < ps.nFluid; ++i) {
     const int32_t l = zoneLine_[i];
     if (l < 0) continue;
-    const Vec2 n = lines_[l].normal(theta_);
+    const Vec2 n = lines_[l].normal(lineTheta_[l]);
     ps.Pi[i] = surfaceStress(alpha * scale[l], ps.gradC[i].norm(), ps.phase[i] == kLiquid ? n : Vec2(-n));
     ps.hasPi[i] = 1;
   }

@@ -5,6 +5,7 @@
 
 #include <cmath>
 
+#include "droplet_sph/core/Analysis.hpp"
 #include "droplet_sph/core/Scene.hpp"
 #include "droplet_sph/core/Solver.hpp"
 #include "droplet_sph/core/Wetting.hpp"
@@ -184,4 +185,38 @@ TEST(Solids, BaseOnAClosedSurfaceWrapsAroundSEqualsZero) {
   // The other way round: the liquid from 0.1 to L - 0.1.
   ASSERT_TRUE(baseExtent(s, walls, 0, {line(0.1, false), line(L - 0.1, true)}, lo, hi));
   EXPECT_NEAR(hi - lo, L - 0.2, 1e-12);
+}
+
+// A body's own wettability (issue 14 item 3): each contact line takes the angle of the
+// surface under it, here a 30-degree stripe on a 110-degree slab (config/scenes/stripe.yaml's
+// layout), and bad segments are refused.
+TEST(Solids, EachLineTakesTheAngleOfTheSurfaceUnderIt) {
+  const Overrides stripe{{"bodies.0.theta_deg", "110"}, {"bodies.0.segments", "[{from: 1.0, to: 1.5, theta_deg: 30}]"}};
+  const Scene scene = loadSceneText(kSlab, stripe);
+  const Solver solver(scene);  // its first force evaluation locates the lines
+  const auto& lines = solver.wetting().contactLines();
+  const auto& thetas = solver.wetting().lineThetas();
+  int onSlab = 0;
+  for (size_t l = 0; l < lines.size(); ++l) {
+    if (lines[l].wall != 4) continue;
+    ++onSlab;
+    // The cap's base ends at s = 1.1 -+ 0.178: 1.278 lies in the stripe [1.0, 1.5), 0.922
+    // before it.
+    const double expected = lines[l].s >= 1.0 && lines[l].s < 1.5 ? 30.0 : 110.0;
+    EXPECT_NEAR(thetas[l] * 180 / kPi, expected, 1e-9) << "s = " << lines[l].s;
+  }
+  EXPECT_EQ(onSlab, 2);
+  // The summary's target: the angle under the base's middle (s = 1.1: the stripe).
+  EXPECT_NEAR(targetContactAngle(scene) * 180 / kPi, 30.0, 1e-9);
+
+  std::string msg = loadError({{"bodies.0.segments", "[{from: 1.2, to: 1.1, theta_deg: 30}]"}});
+  EXPECT_NE(msg.find("bodies.0.segments.0.to"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("must exceed from"), std::string::npos) << msg;
+  msg = loadError({{"bodies.0.segments", "[{from: 1.2, to: 2.0, theta_deg: 30}]"}});  // the perimeter is 1.6
+  EXPECT_NE(msg.find("bodies.0.segments.0.to"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("allowed range [0, 1.6]"), std::string::npos) << msg;
+  msg = loadError({{"bodies.0.theta_deg", "180"}});
+  EXPECT_NE(msg.find("bodies.0.theta_deg"), std::string::npos) << msg;
+  msg = loadError({{"bodies.0.theta_deg", "50"}, {"wetting.angle_law", "kistler"}, {"wetting.theta_e_deg", "60"}});
+  EXPECT_NE(msg.find("bodies.0: a body's own theta_deg or segments need"), std::string::npos) << msg;
 }

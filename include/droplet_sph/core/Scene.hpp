@@ -73,6 +73,20 @@ struct Solid {
   std::string key;  // "bodies.N": its place in the scene file, for messages
   SurfacePiece surface;
   bool noSlip = true;
+  // Its wettability (issue 14 item 3; with the static angle law): theta_deg for the whole
+  // body, segments [from, to) of its surface coordinate for parts of it (a stripe); where
+  // neither says, wetting.theta_deg.
+  struct Segment {
+    double from, to, thetaDeg;
+  };
+  double thetaDeg = std::nan("");
+  std::vector<Segment> segments;
+  bool ownWettability() const { return !std::isnan(thetaDeg) || !segments.empty(); }
+  double thetaAtDeg(double s, double fallbackDeg) const {
+    for (const Segment& g : segments)
+      if (s >= g.from && s < g.to) return g.thetaDeg;
+    return std::isnan(thetaDeg) ? fallbackDeg : thetaDeg;
+  }
 };
 
 // Liquid-gas surface tension (paper eqs. 9-10); off when the scene has no

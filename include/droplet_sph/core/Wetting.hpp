@@ -20,7 +20,8 @@ namespace droplet_sph {
 // One wall the fluid meets: a piece of solid surface (Surface.hpp), today a domain side.
 struct Wall {
   SurfacePiece surface = SurfacePiece::halfPlane(Vec2::Zero(), Vec2::UnitY(), Vec2::UnitX());
-  int side = -1;  // the domain side it is (kLeft ...), -1 for a body
+  int side = -1;   // the domain side it is (kLeft ...), -1 for a body
+  int solid = -1;  // the body: index into scene.solids
   double height(const Vec2& p) const { return surface.distance(p); }  // above the surface
   double s(const Vec2& p) const { return surface.coordinate(p); }     // along it
   Vec2 at(double s) const { return surface.at(s); }
