@@ -312,13 +312,28 @@ void readCap(const Scene& s, MapReader& r, Body& b) {
 // A body with phase: solid (issue 14): a polygon (vertices counter-clockwise), a box or a
 // circle, inside the domain and a kernel support away from its periodic and symmetry sides
 // (their images carry no wall particles), no feature under 2 dx.
-Solid readSolid(const Scene& s, MapReader& r, const std::string& shape, const std::string& key) {
+std::vector<Solid> readSolid(const Scene& s, MapReader& r, const std::string& shape, const std::string& key) {
   Solid solid;
   solid.key = key;
   solid.noSlip = r.text("wall", std::string("no_slip"), {"no_slip", "free_slip"}) == "no_slip";
   Vec2 lo, hi;  // bounding box
+  std::vector<SurfacePiece> pillars;  // a pillars row: one box each, standing on the floor
   try {
-    if (shape == "circle") {
+    if (shape == "pillars") {
+      if (!s.isWall(kBottom)) fail(r.key("shape"), r.child("shape"), "pillars stand on the bottom side, which is not a wall here");
+      const double width = r.number("width", std::nullopt, 2 * s.dx, kInf);
+      const double gap = r.number("gap", std::nullopt, 2 * s.dx, kInf);
+      const double height = r.number("height", std::nullopt, 2 * s.dx, kInf);
+      const double from = r.number("from", std::nullopt, s.xmin, s.xmax);
+      const double to = r.number("to", std::nullopt, from + width, s.xmax);
+      lo = Vec2(from, s.ymin), hi = Vec2(from, s.ymin + height);
+      for (double x = from; x + width <= to * (1 + 1e-12); x += width + gap) {
+        pillars.push_back(SurfacePiece::polygon(
+            {Vec2(x, s.ymin), Vec2(x + width, s.ymin), Vec2(x + width, s.ymin + height), Vec2(x, s.ymin + height)}));
+        hi.x() = x + width;
+      }
+      solid.surface = pillars.front();
+    } else if (shape == "circle") {
       const Vec2 c = r.vec2("center", std::nullopt);
       const double radius = r.number("radius", std::nullopt, 0, kInf, true);
       if (radius < 2 * s.dx) fail(r.key("radius"), r.child("radius"), "must be at least 2 dx = " + num(2 * s.dx));
@@ -367,6 +382,8 @@ Solid readSolid(const Scene& s, MapReader& r, const std::string& shape, const st
              "] must lie inside the domain [" + num(s.xmin) + ", " + num(s.xmax) + "] x [" + num(s.ymin) + ", " +
              num(s.ymax) + "]");
   solid.thetaDeg = r.number("theta_deg", std::nan(""), 0, 180, true, true);
+  if (r.has("segments") && !pillars.empty())
+    fail(r.key("segments"), r.child("segments"), "a pillars row takes one theta_deg (each pillar has its own surface coordinate)");
   if (r.has("segments")) {
     const YAML::Node list = r.child("segments");
     if (!list.IsSequence()) fail(r.key("segments"), list, "must be a list of {from, to, theta_deg}");
@@ -391,7 +408,13 @@ Solid readSolid(const Scene& s, MapReader& r, const std::string& shape, const st
            "the body comes within " + num(gap[side]) + " of the " + sideName(side) + " side (" +
                (s.boundary[side] == BoundaryType::Periodic ? "periodic" : "symmetry") +
                "): keep it a kernel support (" + num(support) + ") away, or make that side a wall");
-  return solid;
+  if (pillars.empty()) return {solid};
+  std::vector<Solid> row;
+  for (const SurfacePiece& p : pillars) {
+    row.push_back(solid);
+    row.back().surface = p;
+  }
+  return row;
 }
 
 Scene buildScene(const YAML::Node& root) {
@@ -479,15 +502,15 @@ Scene buildScene(const YAML::Node& root) {
     for (size_t i = 0; i < list.size(); ++i) {
       MapReader r(list[i], "bodies." + std::to_string(i));
       Body b;
-      const std::string shape = r.text("shape", std::nullopt, {"circle", "box", "cap", "polygon"});
+      const std::string shape = r.text("shape", std::nullopt, {"circle", "box", "cap", "polygon", "pillars"});
       if (r.has("phase") && r.child("phase").IsScalar() && r.child("phase").Scalar() == "solid") {
         r.text("phase", std::nullopt, {"solid"});
-        if (shape == "cap") fail(r.key("shape"), r.child("shape"), "a solid is a circle, box or polygon");
-        s.solids.push_back(readSolid(s, r, shape, "bodies." + std::to_string(i)));
+        if (shape == "cap") fail(r.key("shape"), r.child("shape"), "a solid is a circle, box, polygon or pillars row");
+        for (Solid& solid : readSolid(s, r, shape, "bodies." + std::to_string(i))) s.solids.push_back(std::move(solid));
         r.rejectUnknown();
         continue;
       }
-      if (shape == "polygon") fail(r.key("shape"), r.child("shape"), "a polygon body must be phase: solid");
+      if (shape == "polygon" || shape == "pillars") fail(r.key("shape"), r.child("shape"), "a " + shape + " body must be phase: solid");
       b.shape = shape == "circle" ? Body::Shape::Circle : shape == "cap" ? Body::Shape::Cap : Body::Shape::Box;
       b.phase = definedPhase(r, "phase", std::nullopt, false);
       b.velocity = r.vec2("velocity", Vec2::Zero());

@@ -103,7 +103,7 @@ TEST(Solids, BadInputIsRejectedWithOneLine) {
       {"cap on an unknown wall", {{"bodies.1.wall", "bodies.7"}}, {"bodies.1.wall", "bodies.0"}},
       {"cap base off the face", {{"bodies.1.at", "1.35"}}, {"bodies.1.at", "flat face"}},
       {"cap coordinate off the surface", {{"bodies.1.at", "2"}}, {"bodies.1.at", "allowed range"}},
-      {"solid cap", {{"bodies.1.phase", "solid"}}, {"bodies.1.shape", "circle, box or polygon"}},
+      {"solid cap", {{"bodies.1.phase", "solid"}}, {"bodies.1.shape", "circle, box, polygon or pillars row"}},
       {"fluid polygon", {{"bodies.0.phase", "liquid"}}, {"bodies.0.shape", "phase: solid"}, poly},
       {"bad wall type", {{"bodies.0.wall", "sticky"}}, {"bodies.0.wall", "no_slip"}},
   };
@@ -219,4 +219,25 @@ TEST(Solids, EachLineTakesTheAngleOfTheSurfaceUnderIt) {
   EXPECT_NE(msg.find("bodies.0.theta_deg"), std::string::npos) << msg;
   msg = loadError({{"bodies.0.theta_deg", "50"}, {"wetting.angle_law", "kistler"}, {"wetting.theta_e_deg", "60"}});
   EXPECT_NE(msg.find("bodies.0: a body's own theta_deg or segments need"), std::string::npos) << msg;
+}
+
+// A pillars row (issue 14): one box solid per pillar on the floor, the row's keys shared.
+TEST(Solids, PillarsRowStandsOnTheFloor) {
+  const std::string row = "{shape: pillars, phase: solid, width: 0.1, gap: 0.1, height: 0.1, from: 0.1, to: 0.9, theta_deg: 120}";
+  std::string text = slabWith(row);
+  const std::string cap = "  - {shape: cap, phase: liquid, wall: bodies.0, at: 1.1, area: 0.05, theta_deg: 90}";
+  text.replace(text.find(cap), cap.size(), "  - {shape: circle, phase: liquid, center: [0.5, 0.3], radius: 0.1}");
+  const Scene s = loadSceneText(text, {{"boundaries.bottom", "no_slip"}});
+  ASSERT_EQ(s.solids.size(), 4u);  // at x = 0.1, 0.3, 0.5, 0.7 (the next would end past 0.9)
+  for (size_t k = 0; k < 4; ++k) {
+    EXPECT_EQ(s.solids[k].key, "bodies.0");
+    EXPECT_DOUBLE_EQ(s.solids[k].thetaDeg, 120.0);
+    const SurfacePoint top = s.solids[k].surface.closest(Vec2(0.15 + 0.2 * k, 0.15));
+    EXPECT_NEAR(top.distance, 0.05, 1e-12) << k;  // its top at y = 0.1
+  }
+  std::string msg = loadError({{"boundaries.bottom", "symmetry"}}, row);
+  EXPECT_NE(msg.find("bodies.0.shape"), std::string::npos) << msg;
+  EXPECT_NE(msg.find("not a wall"), std::string::npos) << msg;
+  msg = loadError({}, "{shape: pillars, phase: solid, width: 0.01, gap: 0.1, height: 0.1, from: 0.1, to: 0.9}");
+  EXPECT_NE(msg.find("bodies.0.width"), std::string::npos) << msg;
 }
