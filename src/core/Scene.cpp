@@ -348,6 +348,7 @@ std::vector<Solid> readSolid(const Scene& s, MapReader& r, const std::string& sh
         v = {lo, Vec2(hi.x(), lo.y()), hi, Vec2(lo.x(), hi.y())};
       } else {
         const YAML::Node n = r.child("vertices");
+        if (!n.IsDefined() || n.IsNull()) fail(r.key("vertices"), n, "required key is missing ([[x, y], ...], counter-clockwise)");
         if (!n.IsSequence()) fail(r.key("vertices"), n, "must be a list of [x, y] points, counter-clockwise");
         for (size_t i = 0; i < n.size(); ++i) {
           const YAML::Node p = n[i];

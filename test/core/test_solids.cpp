@@ -90,6 +90,7 @@ TEST(Solids, BadInputIsRejectedWithOneLine) {
        "{shape: polygon, phase: solid, vertices: [[0.2, 0.2], [0.8, 0.2], [0.3, 0.4], [0.7, 0.4]]}"},
       {"clockwise", {}, {"bodies.0.vertices", "counter-clockwise"},
        "{shape: polygon, phase: solid, vertices: [[0.2, 0.2], [0.2, 0.4], [0.8, 0.4], [0.8, 0.2]]}"},
+      {"no vertices", {}, {"bodies.0.vertices", "required key is missing"}, "{shape: polygon, phase: solid}"},
       {"vertex not a point", {}, {"bodies.0.vertices.1", "two numbers"},
        "{shape: polygon, phase: solid, vertices: [[0.2, 0.2], [0.8], [0.8, 0.4]]}"},
       {"edge under dx", {}, {"bodies.0.vertices", "under dx"},
