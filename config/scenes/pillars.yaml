@@ -1,7 +1,8 @@
 # A drop on micro-pillars (issue 14): a row of solid pillars (width 0.05, gap 0.05, height 0.1,
 # so the solid fraction of the base f = width / (width + gap) = 0.5) on the floor, the
-# pillar material at theta = 120 degrees (line-force closure), a drop of radius 0.25 (area
-# 0.196, D0 = 0.5) touching their tops, no gravity. In the Cassie state (gas in the gaps)
+# pillar material at theta = 120 degrees (line-force closure), a block of liquid (0.4 x 0.45,
+# area 0.18) laid on their tops over 3-4 pillars, no gravity: a round drop would touch one
+# pillar and be held on it (each top edge pins a line). In the Cassie state (gas in the gaps)
 # the apparent angle is Cassie-Baxter's cos theta* = f (cos theta + 1) - 1: 138.6 degrees
 # here; in the Wenzel state the liquid fills the gaps. bench/pillars.sh runs f = 1/3, 1/2, 2/3.
 name: pillars
@@ -14,7 +15,7 @@ phases:
 fill: gas
 bodies:
   - {shape: pillars, phase: solid, width: 0.05, gap: 0.05, height: 0.1, from: 0.1, to: 1.3, theta_deg: 120}
-  - {shape: circle, phase: liquid, center: [0.725, 0.35], radius: 0.25}
+  - {shape: box, phase: liquid, min: [0.5, 0.1], max: [0.9, 0.55]}
 surface_tension: {alpha: 1}
 wetting: {model: corrected, closure: line_force, theta_deg: 120}
 time: {dt: adaptive, end: 6}
