@@ -379,13 +379,8 @@ double Solver::maxWallPenetrationDepth() const {
 }
 
 double Solver::wallDepth(const Vec2& r) const {
-  const Scene& s = scene_;
-  double d = 0.0;
-  for (const Solid& solid : s.solids) d = std::max(d, -solid.surface.distance(r));
-  if (s.isWall(kLeft)) d = std::max(d, s.xmin - r.x());
-  if (s.isWall(kRight)) d = std::max(d, r.x() - s.xmax);
-  if (s.isWall(kBottom)) d = std::max(d, s.ymin - r.y());
-  if (s.isWall(kTop)) d = std::max(d, r.y() - s.ymax);
+  double d = 0.0;  // how far r lies behind the wall it is deepest behind (every wall: sides and solids)
+  for (const Wall& w : wetting_.walls()) d = std::max(d, -w.height(r));
   return d;
 }
 
