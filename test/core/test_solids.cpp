@@ -167,7 +167,9 @@ TEST(Solids, BaseOnAClosedSurfaceWrapsAroundSEqualsZero) {
   Scene s;
   s.xmin = 0, s.xmax = 1, s.ymin = 0, s.ymax = 1;
   s.boundary = {BoundaryType::Periodic, BoundaryType::Periodic, BoundaryType::Periodic, BoundaryType::Periodic};
-  s.solids.push_back({"bodies.0", SurfacePiece::circle(Vec2(0.5, 0.5), 0.2), true});
+  Solid circle;
+  circle.key = "bodies.0", circle.surface = SurfacePiece::circle(Vec2(0.5, 0.5), 0.2);
+  s.solids.push_back(circle);
   const auto walls = sceneWalls(s);  // no wall sides: the circle only
   ASSERT_EQ(walls.size(), 1u);
   const double L = walls[0].surface.length();
