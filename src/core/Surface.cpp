@@ -51,6 +51,8 @@ SurfacePiece SurfacePiece::polygon(std::vector<Vec2> vertices) {
         throw std::invalid_argument("polygon: edges " + std::to_string(i) + " and " + std::to_string(j) + " cross");
     }
   SurfacePiece s;
+  s.lo_ = s.hi_ = vertices[0];
+  for (const Vec2& v : vertices) s.lo_ = s.lo_.cwiseMin(v), s.hi_ = s.hi_.cwiseMax(v);
   s.vertices_ = std::move(vertices);
   s.start_.resize(n);
   for (size_t i = 0; i < n; ++i) {
@@ -66,6 +68,7 @@ SurfacePiece SurfacePiece::circle(const Vec2& centre, double radius) {
   s.kind_ = Kind::Circle;
   s.centre_ = centre;
   s.radius_ = radius;
+  s.lo_ = centre - Vec2(radius, radius), s.hi_ = centre + Vec2(radius, radius);
   s.length_ = 2 * kPi * radius;
   return s;
 }

@@ -55,6 +55,7 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
     std::vector<ContactLine>& lines = perWall[k];
     std::vector<Entry> layer;
     auto consider = [&](size_t i) {
+      if (!w.surface.near(ps.r[i], dx)) return;  // a solid's bounding box: cheaper than its distance
       const double h = w.height(ps.r[i]);
       if (h > -0.5 * dx && h < dx) layer.push_back({w.s(ps.r[i]), ps.phase[i]});
     };
@@ -328,11 +329,20 @@ void Wetting::update(ParticleSet& ps, double time) {
   // (other faces, the far side of a cylinder) a wall particle takes the phase over its own
   // surface point, from the lines around the loop.
   const double reach2 = std::pow(kernelSupportInH(scene_.kernel) * scene_.h(), 2);
+  // The walls do not move: each wall particle's wall and surface coordinate, once.
+  if (wallOf_.size() != ps.nWall) {
+    wallOf_.resize(ps.nWall), wallS_.resize(ps.nWall);
+    for (size_t k = 0; k < ps.nWall; ++k) {
+      const Vec2& r = ps.r[ps.wallBegin() + k];
+      wallOf_[k] = deepestWall(walls_, r);
+      wallS_[k] = wallOf_[k] >= 0 ? walls_[wallOf_[k]].s(r) : 0.0;
+    }
+  }
 #pragma omp parallel for schedule(static)
   for (size_t i = ps.wallBegin(); i < ps.ghostBegin(); ++i) {
-    const int k = deepestWall(walls_, ps.r[i]);
+    const int k = wallOf_[i - ps.wallBegin()];
     if (k < 0) continue;
-    const double s = walls_[k].s(ps.r[i]);
+    const double s = wallS_[i - ps.wallBegin()];
     const ContactLine* cl = nearestLine(lines_, walls_, k, s);
     if (!cl) {
       ps.colour[i] = layers_[k].majority();

@@ -53,6 +53,12 @@ class SurfacePiece {
   Vec2 at(double s) const;
   bool isCircle() const { return kind_ == Kind::Circle; }
   bool isHalfPlane() const { return kind_ == Kind::HalfPlane; }
+  // Whether p lies within `margin` of the piece's bounding box (always for a half-plane): a
+  // point that does not is farther than margin from the surface.
+  bool near(const Vec2& p, double margin) const {
+    return kind_ == Kind::HalfPlane || (p.x() > lo_.x() - margin && p.x() < hi_.x() + margin &&
+                                        p.y() > lo_.y() - margin && p.y() < hi_.y() + margin);
+  }
   const Vec2& centre() const { return centre_; }  // circle
   double radius() const { return radius_; }       // circle
   const std::vector<Vec2>& vertices() const { return vertices_; }
@@ -75,6 +81,7 @@ class SurfacePiece {
   double radius_ = 0.0;
   Vec2 origin_ = Vec2::Zero(), normal_ = Vec2::UnitY(), tangent_ = Vec2::UnitX();  // half-plane
   double offset_ = 0.0;  // normal . origin
+  Vec2 lo_ = Vec2::Zero(), hi_ = Vec2::Zero();  // bounding box of a closed piece
   double length_ = 0.0;
 };
 

@@ -189,6 +189,9 @@ private:
   std::vector<FirstLayer> layers_;
   // Per fluid particle: the index of the contact line whose eq. 12 zone holds it, or -1.
   std::vector<int32_t> zoneLine_;
+  // Per wall particle (fixed): the wall it lies deepest behind (-1: none) and its coordinate there.
+  std::vector<int32_t> wallOf_;
+  std::vector<double> wallS_;
   // The window of the hysteresis laws at the current line speed.
   void updateWindow();
   WettingProps::AngleLaw law_;
