@@ -145,7 +145,7 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
       if (dir.dot(cl.wallNormal) < 0) dir = -dir;
       view.interface = dir;
       view.localDeg = std::acos(std::clamp(dir.dot(-cl.towardGas), -1.0, 1.0)) * kDeg;
-      (cl.towardGas.dot(cl.wallTangent) > 0 ? d.contactAngleRightDeg : d.contactAngleLeftDeg) = view.localDeg;
+      (cl.gasTowardPlusS() ? d.contactAngleRightDeg : d.contactAngleLeftDeg) = view.localDeg;
       sumLocal += view.localDeg, ++nLocal;
     }
     d.lineViews.push_back(view);

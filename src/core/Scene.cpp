@@ -316,7 +316,6 @@ std::vector<Solid> readSolid(const Scene& s, MapReader& r, const std::string& sh
   Solid solid;
   solid.key = key;
   solid.noSlip = r.text("wall", std::string("no_slip"), {"no_slip", "free_slip"}) == "no_slip";
-  Vec2 lo, hi;  // bounding box
   std::vector<SurfacePiece> pillars;  // a pillars row: one box each, standing on the floor
   try {
     if (shape == "pillars") {
@@ -326,26 +325,22 @@ std::vector<Solid> readSolid(const Scene& s, MapReader& r, const std::string& sh
       const double height = r.number("height", std::nullopt, 2 * s.dx, kInf);
       const double from = r.number("from", std::nullopt, s.xmin, s.xmax);
       const double to = r.number("to", std::nullopt, from + width, s.xmax);
-      lo = Vec2(from, s.ymin), hi = Vec2(from, s.ymin + height);
-      for (double x = from; x + width <= to * (1 + 1e-12); x += width + gap) {
+      for (double x = from; x + width <= to * (1 + 1e-12); x += width + gap)
         pillars.push_back(SurfacePiece::polygon(
             {Vec2(x, s.ymin), Vec2(x + width, s.ymin), Vec2(x + width, s.ymin + height), Vec2(x, s.ymin + height)}));
-        hi.x() = x + width;
-      }
       solid.surface = pillars.front();
     } else if (shape == "circle") {
       const Vec2 c = r.vec2("center", std::nullopt);
       const double radius = r.number("radius", std::nullopt, 0, kInf, true);
       if (radius < 2 * s.dx) fail(r.key("radius"), r.child("radius"), "must be at least 2 dx = " + num(2 * s.dx));
       solid.surface = SurfacePiece::circle(c, radius);
-      lo = c - Vec2(radius, radius), hi = c + Vec2(radius, radius);
     } else {
       std::vector<Vec2> v;
       if (shape == "box") {
-        lo = r.vec2("min", std::nullopt), hi = r.vec2("max", std::nullopt);
-        if (hi.x() - lo.x() < 2 * s.dx || hi.y() - lo.y() < 2 * s.dx)
+        const Vec2 a = r.vec2("min", std::nullopt), b = r.vec2("max", std::nullopt);
+        if (b.x() - a.x() < 2 * s.dx || b.y() - a.y() < 2 * s.dx)
           fail(r.key("max"), r.child("max"), "must be at least 2 dx = " + num(2 * s.dx) + " above min in x and y");
-        v = {lo, Vec2(hi.x(), lo.y()), hi, Vec2(lo.x(), hi.y())};
+        v = {a, Vec2(b.x(), a.y()), b, Vec2(a.x(), b.y())};
       } else {
         const YAML::Node n = r.child("vertices");
         if (!n.IsDefined() || n.IsNull()) fail(r.key("vertices"), n, "required key is missing ([[x, y], ...], counter-clockwise)");
@@ -370,13 +365,14 @@ std::vector<Solid> readSolid(const Scene& s, MapReader& r, const std::string& sh
           fail(r.key(shape == "box" ? "max" : "vertices"), r.child(shape == "box" ? "max" : "vertices"),
                "edge " + std::to_string(i) + " is " + num((v[(i + 1) % v.size()] - v[i]).norm()) +
                    " long, under dx = " + num(s.dx));
-      lo = hi = v[0];
-      for (const Vec2& p : v) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
       solid.surface = SurfacePiece::polygon(std::move(v));
     }
   } catch (const std::invalid_argument& e) {
     fail(r.key(shape == "polygon" ? "vertices" : "shape"), r.child(shape == "polygon" ? "vertices" : "shape"), e.what());
   }
+  // The body's bounding box (a pillars row: all its pillars').
+  Vec2 lo = solid.surface.lo(), hi = solid.surface.hi();
+  for (const SurfacePiece& p : pillars) lo = lo.cwiseMin(p.lo()), hi = hi.cwiseMax(p.hi());
   if (lo.x() < s.xmin || hi.x() > s.xmax || lo.y() < s.ymin || hi.y() > s.ymax)
     fail(solid.key, r.child("shape"),
          "the body [" + num(lo.x()) + ", " + num(hi.x()) + "] x [" + num(lo.y()) + ", " + num(hi.y()) +
@@ -542,15 +538,15 @@ Scene buildScene(const YAML::Node& root) {
   if (s.fillPhase < 0 && s.bodies.empty()) fail("bodies", top.child("bodies"), "no fluid: give bodies or a fill phase");
   // A fluid body may not reach into a solid (the fill may: the solid takes its place). Tested
   // on the lattice the solver fills, with dx / 2 of slack for a cap standing on a face.
+  const int nx = static_cast<int>(std::lround(s.width() / s.dx)), ny = static_cast<int>(std::lround(s.height() / s.dx));
   for (size_t b = 0; b < s.bodies.size(); ++b)
     for (size_t k = 0; k < s.solids.size(); ++k) {
       const Solid& solid = s.solids[k];
       if (s.bodies[b].onCircle && s.bodies[b].solid == static_cast<int>(k)) continue;  // wraps its cylinder by design
-      const int nx = static_cast<int>(std::lround(s.width() / s.dx)), ny = static_cast<int>(std::lround(s.height() / s.dx));
       for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
           const Vec2 p(s.xmin + (i + 0.5) * s.dx, s.ymin + (j + 0.5) * s.dx);
-          if (s.bodies[b].contains(p) && solid.surface.distance(p) < -0.5 * s.dx)
+          if (solid.surface.near(p, 0.0) && s.bodies[b].contains(p) && solid.surface.distance(p) < -0.5 * s.dx)
             throw SceneError("scene: bodies: a " + std::string(phaseName(s.bodies[b].phase)) +
                              " body overlaps the solid " + solid.key + " at (" + num(p.x()) + ", " + num(p.y()) +
                              "); fluid bodies must lie outside solids");

@@ -77,6 +77,7 @@ void Solver::fillLattice() {
   // fluid row, so the first layer keeps its distance from the wall's and no particle is lost.
   auto place = [&](Vec2& p) {
     for (const Solid& solid : s.solids) {
+      if (!solid.surface.near(p, 0.5 * s.dx)) continue;  // farther than dx / 2: nothing to do
       const SurfacePoint q = solid.surface.closest(p);
       if (q.distance <= 0.0) return false;
       if (q.distance < 0.5 * s.dx) p = q.point + 0.5 * s.dx * q.normal;

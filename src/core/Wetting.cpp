@@ -106,7 +106,6 @@ int wettedWall(const std::vector<FirstLayer>& layers) {
 bool baseExtent(const Scene& scene, const std::vector<Wall>& walls, int k,
                 const std::vector<ContactLine>& lines, double& sMin, double& sMax) {
   const Wall& w = walls[k];
-  auto closing = [](const ContactLine* cl) { return cl->towardGas.dot(cl->wallTangent) > 0; };  // gas toward +s
   if (!w.surface.isHalfPlane()) {
     // A closed surface: from a line with the liquid toward +s to the next line around the
     // loop with the gas toward +s (sMax may pass the length).
@@ -116,10 +115,10 @@ bool baseExtent(const Scene& scene, const std::vector<Wall>& walls, int k,
     std::sort(on.begin(), on.end(), [](const ContactLine* a, const ContactLine* b) { return a->s < b->s; });
     double best = -1.0;
     for (size_t i = 0; i < on.size(); ++i) {
-      if (closing(on[i])) continue;
+      if (on[i]->gasTowardPlusS()) continue;
       for (size_t m = 1; m <= on.size(); ++m) {
         const ContactLine* c = on[(i + m) % on.size()];
-        if (!closing(c)) continue;
+        if (!c->gasTowardPlusS()) continue;
         const double hi = c->s > on[i]->s ? c->s : c->s + w.surface.length();
         if (hi - on[i]->s > best) best = hi - on[i]->s, sMin = on[i]->s, sMax = hi;
         break;
@@ -144,7 +143,7 @@ bool baseExtent(const Scene& scene, const std::vector<Wall>& walls, int k,
   auto consider = [&](double lo, double hi) {
     if (hi - lo > best) best = hi - lo, sMin = lo, sMax = hi;
   };
-  const bool gasUp = on.front()->towardGas.dot(on.front()->wallTangent) > 0;
+  const bool gasUp = on.front()->gasTowardPlusS();
   size_t i = 0;
   if (gasUp) {  // liquid below the first line: open toward the low end
     const double hi = on[0]->s;
@@ -152,10 +151,10 @@ bool baseExtent(const Scene& scene, const std::vector<Wall>& walls, int k,
     i = 1;
   }
   for (; i < on.size(); ++i) {
-    if (on[i]->towardGas.dot(on[i]->wallTangent) > 0) continue;  // a stray closing line
+    if (on[i]->gasTowardPlusS()) continue;  // a stray closing line
     const double lo = on[i]->s;
     size_t j = i + 1;
-    while (j < on.size() && !(on[j]->towardGas.dot(on[j]->wallTangent) > 0)) ++j;
+    while (j < on.size() && !on[j]->gasTowardPlusS()) ++j;
     if (j < on.size()) {
       consider(lo, on[j]->s);
     } else {  // open toward the high end
@@ -269,7 +268,7 @@ bool liquidAt(const std::vector<ContactLine>& lines, int k, double s) {
     if (!last || cl.s > last->s) last = &cl;
   }
   const ContactLine* l = before ? before : last;
-  return l && l->towardGas.dot(l->wallTangent) < 0;
+  return l && !l->gasTowardPlusS();
 }
 }  // namespace
 

@@ -59,6 +59,8 @@ class SurfacePiece {
     return kind_ == Kind::HalfPlane || (p.x() > lo_.x() - margin && p.x() < hi_.x() + margin &&
                                         p.y() > lo_.y() - margin && p.y() < hi_.y() + margin);
   }
+  const Vec2& lo() const { return lo_; }  // bounding box of a closed piece
+  const Vec2& hi() const { return hi_; }
   const Vec2& centre() const { return centre_; }  // circle
   double radius() const { return radius_; }       // circle
   const std::vector<Vec2>& vertices() const { return vertices_; }

@@ -44,6 +44,7 @@ struct ContactLine {
   Vec2 normal(double theta) const {   // eq. 12: liquid-to-gas interface normal
     return wallNormal * std::cos(theta) + towardGas * std::sin(theta);
   }
+  bool gasTowardPlusS() const { return towardGas.dot(wallTangent) > 0; }  // it closes a liquid segment
 };
 
 // Contact lines on every wall side: where the phase changes between neighbours of the
