@@ -183,17 +183,45 @@ Cap exactCap(double area, double theta) {
   return {R, 2 * R * std::sin(theta), R * (1 - std::cos(theta))};
 }
 
-Cap exactCornerCap(double area, double theta) {
-  const double c = -std::cos(theta), L = std::sin(theta) + c;  // unit radius, corner at 0
-  if (!(L > 0)) {
+Cap exactWedgeCap(double area, double phi, double theta) {
+  const double a = 0.5 * phi, psi = theta + a - 0.5 * kPi;
+  // The segment's area over the half-chord squared, (psi - sin psi cos psi) / sin^2 psi: odd in
+  // psi, 2 psi / 3 near 0.
+  const double seg = std::abs(psi) < 1e-6 ? 2 * psi / 3 : (psi - std::sin(psi) * std::cos(psi)) / std::pow(std::sin(psi), 2);
+  const double unit = std::sin(a) * std::cos(a) + std::pow(std::sin(a), 2) * seg;
+  if (!(unit > 0) || !(phi > 0 && phi < kPi)) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
     return {nan, nan, nan};
   }
-  // f = integral over x in [0, L] of (c + sqrt(1 - (x - c)^2)), in closed form (u = x - c).
-  auto F = [](double u) { return 0.5 * (u * std::sqrt(1 - u * u) + std::asin(u)); };
-  const double f = c * L + F(L - c) - F(-c);
-  const double R = std::sqrt(area / f);
-  return {R, R * L, R * L};  // the arc's highest point in the quadrant is on the walls
+  const double L = std::sqrt(area / unit), half = L * std::sin(a);
+  // Apex at the origin, bisector +y: the arc's points (R sin u, c + R cos u), u in [-psi, psi],
+  // with the signed radius R = half / sin psi and the centre c = L cos a - R cos psi; a point
+  // (x, y) lies y sin a - |x| cos a from the nearer face.
+  double height = 0.0;
+  if (std::abs(psi) >= 1e-6) {
+    const double R = half / std::sin(psi), c = L * std::cos(a) - R * std::cos(psi);
+    for (int k = 0; k <= 4000; ++k) {
+      const double u = psi * (2.0 * k / 4000 - 1.0);
+      height = std::max(height, (c + R * std::cos(u)) * std::sin(a) - std::abs(R * std::sin(u)) * std::cos(a));
+    }
+  } else {
+    height = L * std::cos(a) * std::sin(a);  // the chord's middle
+  }
+  const double radius = std::abs(psi) < 1e-6 ? HUGE_VAL : half / std::abs(std::sin(psi));
+  return {radius, 2 * L, height, psi > 1e-6 ? 1.0 : psi < -1e-6 ? -1.0 : 0.0};
+}
+
+Cap exactCornerCap(double area, double theta) {
+  if (!(theta > 0.25 * kPi)) {
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    return {nan, nan, nan};
+  }
+  // The 90-degree wedge, measured along one wall: it wets L = wetted / 2 of it; the arc's
+  // highest point above that wall is on the other wall (L) up to 90 degrees, beyond it the
+  // circle's top, R (1 - cos theta) (its centre is then inside the quadrant).
+  const Cap w = exactWedgeCap(area, 0.5 * kPi, theta);
+  const double L = 0.5 * w.wetted;
+  return {w.radius, L, theta <= 0.5 * kPi ? L : w.radius * (1 - std::cos(theta))};
 }
 
 double cylinderCapDistance(double R, double Rs, double theta) {
@@ -300,10 +328,12 @@ void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history,
                 std::abs(drop.center.x() - scene.sideCoordinate(sx)) < 0.5 * scene.dx &&
                 std::abs(drop.center.y() - scene.sideCoordinate(sy)) < 0.5 * scene.dx;
   // A cap standing on a circular solid: the exact drop on a cylinder.
-  const bool onCylinder = drop.shape == Body::Shape::Cap && drop.solid >= 0 && scene.solids[drop.solid].surface.isCircle();
-  const Cap cap = onCylinder ? exactCylinderCap(area, scene.solids[drop.solid].surface.radius(), theta)
-                  : corner   ? exactCornerCap(area, theta)
-                             : exactCap(area, theta);
+  // A cap on a circular solid or in a solid's wedge: the exact drop there.
+  const bool capped = drop.shape == Body::Shape::Cap && drop.solid >= 0;
+  const Cap cap = capped && drop.capOn == Body::CapOn::Circle ? exactCylinderCap(area, scene.solids[drop.solid].surface.radius(), theta)
+                  : capped && drop.capOn == Body::CapOn::Wedge ? exactWedgeCap(area, 2 * drop.wedgeHalf, theta)
+                  : corner                                     ? exactCornerCap(area, theta)
+                                                               : exactCap(area, theta);
   const double deg = 180.0 / kPi;
   m.push_back({"contact_angle_fit_deg", meanFrom(history, from, [](const Diagnostics& d) { return d.contactAngleFitDeg; })});
   m.push_back({"contact_angle_local_deg", meanFrom(history, from, [](const Diagnostics& d) { return d.contactAngleLocalDeg; })});
@@ -315,7 +345,7 @@ void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history,
   m.push_back({"fit_radius", meanFrom(history, from, [](const Diagnostics& d) { return d.fitRadius; })});
   m.push_back({"fit_radius_exact", cap.radius});
   m.push_back({"pressure_jump", meanFrom(history, from, [](const Diagnostics& d) { return d.pressureJump; })});
-  m.push_back({"pressure_jump_exact", scene.surfaceTension.alpha / cap.radius});
+  m.push_back({"pressure_jump_exact", cap.bulge * scene.surfaceTension.alpha / cap.radius});
   m.push_back({"normal_deviation_deg", meanFrom(history, from, [](const Diagnostics& d) { return d.maxNormalDeviationDeg; })});
   double shear = 0.0;
   for (int b = 0; b < kWallShearBins; ++b)

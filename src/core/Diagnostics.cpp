@@ -105,25 +105,37 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
     d.fitCentre = c;
     d.fitRadius = R;
     // The angle inside the liquid between the circle and the wall where they meet: on a flat
-    // wall cos = -yc / R, yc the centre's height above the wall's line through the first
-    // contact line (a solid's signed distance would measure a centre inside it from its
-    // nearest face, perhaps the far one); on a circular solid of radius Rs, its centre d from
-    // the drop's, cos = (Rs^2 + R^2 - d^2) / (2 R Rs) (the flat one as Rs grows).
+    // wall cos = -yc / R, yc the centre's height above the wall; on a polygon above the line of
+    // the face under each contact line, averaged over the lines (a solid's signed distance
+    // would measure a centre inside it from its nearest face, perhaps the far one; in a wedge
+    // the lines stand on two faces); on a circular solid of radius Rs, its centre d from the
+    // drop's, cos = (Rs^2 + R^2 - d^2) / (2 R Rs) (the flat one as Rs grows).
     double cosine;
     if (w.surface.isCircle()) {
       const double Rs = w.surface.radius(), dc = (c - w.surface.centre()).norm();
       cosine = (Rs * Rs + R * R - dc * dc) / (2 * R * Rs);
+    } else if (w.surface.isHalfPlane()) {
+      cosine = -w.height(c) / R;
     } else {
-      cosine = -(w.surface.isHalfPlane() ? w.height(c) : lines[0].wallNormal.dot(c - lines[0].point)) / R;
+      double above = 0.0;
+      for (const ContactLine& cl : lines) above += cl.wallNormal.dot(c - cl.point) / lines.size();
+      cosine = -above / R;
     }
-    d.contactAngleFitDeg = std::acos(std::clamp(cosine, -1.0, 1.0)) * kDeg;
+    // Which side of the circle the liquid is on: the colour gradients of the liquid's surface
+    // particles above the band point away from the centre for a drop, toward it for a concave
+    // meniscus (a wedge below 90 - phi / 2), whose angle inside the liquid is the supplement.
+    double outward = 0.0;
+    for (size_t i = 0; i < ps.nFluid; ++i)
+      if (ps.phase[i] == kLiquid && ps.hasPi[i] && w.height(ps.r[i]) >= band) outward += ps.gradC[i].dot(ps.r[i] - c);
+    const double side = outward < 0 ? -1.0 : 1.0;
+    d.contactAngleFitDeg = std::acos(std::clamp(side * cosine, -1.0, 1.0)) * kDeg;
     // Normal deviation: computed liquid normals vs the fitted circle's, above the band.
     double worst = 0.0;
     for (size_t i = 0; i < ps.nFluid; ++i) {
       if (ps.phase[i] != kLiquid || !ps.hasPi[i] || w.height(ps.r[i]) < band) continue;
       const double g = ps.gradC[i].norm();
       if (g == 0.0) continue;
-      const Vec2 exact = (ps.r[i] - c).normalized();
+      const Vec2 exact = side * (ps.r[i] - c).normalized();
       worst = std::max(worst, std::acos(std::clamp(exact.dot(ps.gradC[i] / g), -1.0, 1.0)) * kDeg);
     }
     d.maxNormalDeviationDeg = worst;

@@ -244,6 +244,38 @@ PhaseProps readPhase(MapReader& r, int phase) {
   return p;
 }
 
+// A cap in a wedge (issue 14): `at` on a vertex of a solid polygon where the fluid's side is
+// narrower than 180 degrees; the exact drop there (exactWedgeCap). False if `at` is no vertex.
+bool readWedgeCap(const Scene& s, MapReader& r, Body& b, const SurfacePiece& piece, double at) {
+  const std::vector<Vec2>& v = piece.vertices();
+  const Vec2 apex = piece.at(at);
+  size_t k = 0;
+  while (k < v.size() && (v[k] - apex).norm() > 1e-9 * (1 + piece.length())) ++k;
+  if (k == v.size()) return false;
+  const Vec2 back = v[(k + v.size() - 1) % v.size()] - apex, ahead = v[(k + 1) % v.size()] - apex;
+  if (back.x() * ahead.y() - back.y() * ahead.x() < 0)  // a left turn along the surface: the solid's convex corner
+    fail(r.key("at"), r.child("at"), "vertex " + std::to_string(k) + " is a convex corner of the solid; a cap sits on a flat face or in a wedge (a corner opening into the fluid)");
+  const double phi = std::acos(std::clamp(back.normalized().dot(ahead.normalized()), -1.0, 1.0));
+  const double t = b.thetaDeg * kPi / 180.0;
+  const Cap cap = exactWedgeCap(b.area, phi, t);
+  const double L = 0.5 * cap.wetted, a = 0.5 * phi;
+  if (!(L <= std::min(back.norm(), ahead.norm())))
+    fail(r.key("area"), r.child("area"), "the cap wets " + num(L) + " of each face of the wedge at vertex " + std::to_string(k) +
+                                               ", longer than its faces (" + num(back.norm()) + ", " + num(ahead.norm()) + ")");
+  if (L < 4 * s.dx) fail(r.key("area"), r.child("area"), "the cap wets " + num(L) + " of each face; at least 4 dx = " + num(4 * s.dx));
+  b.capOn = Body::CapOn::Wedge;
+  b.center = apex;
+  b.wallNormal = (back.normalized() + ahead.normalized()).normalized();
+  b.wedgeHalf = a, b.wedgeChord = L * std::cos(a), b.capBulge = cap.bulge;
+  if (cap.bulge != 0.0) {  // the arc's centre on the bisector, its signed radius bulge * R
+    const double psi = t + a - 0.5 * kPi;
+    b.capRadius = cap.radius;
+    b.capCentre = apex + (b.wedgeChord - cap.bulge * cap.radius * std::cos(psi)) * b.wallNormal;
+  }
+  b.radius = std::sqrt(2.0 * b.area / kPi);
+  return true;
+}
+
 // A cap body (method.md 7): on a wall side, its base centred at `at` along that wall.
 void readCap(const Scene& s, MapReader& r, Body& b) {
   std::vector<std::string> walls{sideName(kLeft), sideName(kRight), sideName(kBottom), sideName(kTop)};
@@ -274,7 +306,7 @@ void readCap(const Scene& s, MapReader& r, Body& b) {
     const double at = r.number("at", std::nullopt, 0, piece.length());
     const SurfacePoint q = piece.closest(piece.at(at));
     const Cap cap = exactCylinderCap(b.area, piece.radius(), t);
-    b.center = q.point, b.wallNormal = q.normal, b.onCircle = true;
+    b.center = q.point, b.wallNormal = q.normal, b.capOn = Body::CapOn::Circle;
     b.capRadius = cap.radius;
     b.capCentre = piece.centre() + cylinderCapDistance(cap.radius, piece.radius(), t) * q.normal;
     b.radius = std::sqrt(2.0 * b.area / kPi);
@@ -284,6 +316,7 @@ void readCap(const Scene& s, MapReader& r, Body& b) {
   } else {  // on a solid: `at` is the surface coordinate (arc length) of the base's middle
     const SurfacePiece& piece = s.solids[b.solid].surface;
     const double at = r.number("at", std::nullopt, 0, piece.length());
+    if (readWedgeCap(s, r, b, piece, at)) return;
     const SurfacePoint q = piece.closest(piece.at(at));
     b.center = q.point, b.wallNormal = q.normal;
     // Its base must lie on one flat face: the surface at both ends of the base is the line
@@ -542,7 +575,7 @@ Scene buildScene(const YAML::Node& root) {
   for (size_t b = 0; b < s.bodies.size(); ++b)
     for (size_t k = 0; k < s.solids.size(); ++k) {
       const Solid& solid = s.solids[k];
-      if (s.bodies[b].onCircle && s.bodies[b].solid == static_cast<int>(k)) continue;  // wraps its cylinder by design
+      if (s.bodies[b].capOn == Body::CapOn::Circle && s.bodies[b].solid == static_cast<int>(k)) continue;  // wraps its cylinder by design
       for (int j = 0; j < ny; ++j)
         for (int i = 0; i < nx; ++i) {
           const Vec2 p(s.xmin + (i + 0.5) * s.dx, s.ymin + (j + 0.5) * s.dx);

@@ -72,3 +72,41 @@ TEST(Caps, CylinderCapTendsToTheFlatOneAndHoldsItsArea) {
     EXPECT_NEAR(c.height, d + c.radius - Rs, 1e-12);
   }
 }
+
+// The drop in a wedge (issue 14, config/scenes/wedge.yaml): as phi opens to 180 it is the flat
+// cap and at theta = 90 - phi / 2 the triangle under a straight surface (closed forms, round-
+// off; the flat limit at phi = 180 - 1e-7 degrees, a 1e-9 relative change); at phi = 90 (the
+// domain corner) the disc of radius R centred -R cos theta from both walls, cut by them, holds
+// the area (counted on a 2000^2 grid, error ~1e-4), its top (above 90 degrees) R (1 - cos theta)
+// above a wall.
+TEST(Caps, WedgeCapIsTheFlatCapTheTriangleAndTheCornerDisc) {
+  for (double deg : {60.0, 90.0, 120.0}) {
+    const Cap open = exactWedgeCap(kHalfDrop, (180 - 1e-7) * kRad, deg * kRad), flat = exactCap(kHalfDrop, deg * kRad);
+    EXPECT_NEAR(open.radius / flat.radius, 1.0, 1e-8) << deg;
+    EXPECT_NEAR(open.wetted / flat.wetted, 1.0, 1e-8) << deg;
+    EXPECT_NEAR(open.height / flat.height, 1.0, 1e-8) << deg;
+  }
+  for (double deg : {60.0, 120.0}) {
+    const Cap c = exactCornerCap(0.05, deg * kRad);
+    const double R = c.radius, x0 = -R * std::cos(deg * kRad);
+    const int n = 2000;
+    const double h = (x0 + R) / n;
+    double area = 0.0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const double x = (i + 0.5) * h, y = (j + 0.5) * h;
+        area += ((x - x0) * (x - x0) + (y - x0) * (y - x0) < R * R) * h * h;
+      }
+    EXPECT_NEAR(area / 0.05, 1.0, 1e-3) << deg;
+    EXPECT_NEAR(c.wetted, x0 + std::sqrt(R * R - x0 * x0), 1e-12) << deg;  // where the circle meets y = 0
+    EXPECT_NEAR(c.height, deg > 90 ? R + x0 : c.wetted, 1e-12) << deg;
+  }
+  // 60-degree wedge, theta 60: the equilateral triangle of side L, area sqrt(3) / 4 L^2.
+  const Cap straight = exactWedgeCap(kHalfDrop, 60 * kRad, 60 * kRad);
+  const double L = std::sqrt(4 * kHalfDrop / std::sqrt(3.0));
+  EXPECT_NEAR(straight.wetted, 2 * L, 1e-12);
+  EXPECT_NEAR(straight.height, L * std::sqrt(3.0) / 4, 1e-12);  // the middle of the top side, off either face
+  EXPECT_EQ(straight.bulge, 0.0);
+  EXPECT_EQ(exactWedgeCap(kHalfDrop, 60 * kRad, 30 * kRad).bulge, -1.0);  // a concave meniscus
+  EXPECT_EQ(exactWedgeCap(kHalfDrop, 60 * kRad, 90 * kRad).bulge, 1.0);
+}

@@ -103,6 +103,9 @@ TEST(Solids, BadInputIsRejectedWithOneLine) {
        "{shape: circle, phase: liquid, center: [0.5, 0.45], radius: 0.1}"},
       {"cap on an unknown wall", {{"bodies.1.wall", "bodies.7"}}, {"bodies.1.wall", "bodies.0"}},
       {"cap base off the face", {{"bodies.1.at", "1.35"}}, {"bodies.1.at", "flat face"}},
+      {"cap on a convex corner", {{"bodies.1.at", "0"}}, {"bodies.1.at", "vertex 0", "convex corner"}},
+      {"wedge cap longer than its faces", {{"bodies.1.at", "0"}, {"bodies.1.area", "0.5"}}, {"bodies.1.area", "longer than its faces"},
+       "{shape: polygon, phase: solid, vertices: [[0.5, 0.3], [0.3, 0.6], [0.1, 0.6], [0.1, 0.1], [0.9, 0.1], [0.9, 0.6], [0.7, 0.6]]}"},
       {"cap coordinate off the surface", {{"bodies.1.at", "2"}}, {"bodies.1.at", "allowed range"}},
       {"solid cap", {{"bodies.1.phase", "solid"}}, {"bodies.1.shape", "circle, box, polygon or pillars row"}},
       {"fluid polygon", {{"bodies.0.phase", "liquid"}}, {"bodies.0.shape", "phase: solid"}, poly},
@@ -243,4 +246,44 @@ TEST(Solids, PillarsRowStandsOnTheFloor) {
   EXPECT_NE(msg.find("not a wall"), std::string::npos) << msg;
   msg = loadError({}, "{shape: pillars, phase: solid, width: 0.01, gap: 0.1, height: 0.1, from: 0.1, to: 0.9}");
   EXPECT_NE(msg.find("bodies.0.width"), std::string::npos) << msg;
+}
+
+// A cap in a wedge (config/scenes/wedge.yaml's notch at dx = 0.5/20): the body the scene
+// builds holds the area asked for (counted on a 1500^2 grid over its bounding box: error
+// ~ perimeter * cell / area ~ 1e-3) and its arc meets both faces L from the apex at theta
+// inside the liquid (round-off), for a concave meniscus, a straight surface and a drop.
+TEST(Solids, WedgeCapHoldsItsAreaAndMeetsBothFacesAtTheta) {
+  const std::string notch =
+      "{shape: polygon, phase: solid, vertices: [[0.5, 0.15], [0.18823085, 0.69], [0.1, 0.69], [0.1, 0.05], [0.9, 0.05], "
+      "[0.9, 0.69], [0.81176915, 0.69]]}";  // faces 30 degrees off the vertical (0.54 tan 30 = 0.31176915)
+  for (double deg : {30.0, 60.0, 100.0}) {
+    std::string text = slabWith(notch);
+    const std::string cap = "at: 1.1, area: 0.05, theta_deg: 90";
+    text.replace(text.find(cap), cap.size(), "at: 0, area: 0.03, theta_deg: " + std::to_string(deg));
+    const Scene scene = loadSceneText(text);
+    const Body& b = scene.bodies.at(0);
+    ASSERT_EQ(b.capOn, Body::CapOn::Wedge);
+    const Vec2 apex(0.5, 0.15);
+    const int n = 1500;
+    const double x0 = 0.1, y0 = 0.15, hx = 0.8 / n, hy = 0.55 / n;
+    double area = 0.0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) area += b.contains(Vec2(x0 + (i + 0.5) * hx, y0 + (j + 0.5) * hy)) * hx * hy;
+    EXPECT_NEAR(area / 0.03, 1.0, 3e-3) << deg;
+    const double t = deg * kPi / 180, a = std::atan(0.31176915 / 0.54);
+    const Cap exact = exactWedgeCap(0.03, 2 * a, t);
+    EXPECT_NEAR(b.wedgeHalf, a, 1e-12);
+    for (double side : {-1.0, 1.0}) {
+      const Vec2 along(side * std::sin(a), std::cos(a)), inward(-side * std::cos(a), std::sin(a));  // the face, its normal
+      const Vec2 p = apex + 0.5 * exact.wetted * along;
+      if (b.capBulge == 0.0) {
+        EXPECT_NEAR(b.wallNormal.dot(p - apex), b.wedgeChord, 1e-12) << deg;
+        EXPECT_NEAR(deg, 90 - a * 180 / kPi, 1e-5);
+        continue;
+      }
+      EXPECT_NEAR((p - b.capCentre).norm(), b.capRadius, 1e-12) << deg;
+      // The liquid is inside the disc (a drop) or outside it (a meniscus) next to the face.
+      EXPECT_NEAR(-b.capBulge * inward.dot(b.capCentre - p) / b.capRadius, std::cos(t), 1e-12) << deg << " " << side;
+    }
+  }
 }

@@ -49,18 +49,29 @@ struct Body {
   // at thetaDeg inside the liquid (method.md 7): R = sqrt(A / (t - sin t cos t)), its circle's
   // centre R cos t below the wall surface (above it for t > 90 degrees).
   int wall = kBottom;   // a domain side, or -1: on solids[solid]
-  int solid = -1;       // on a circular solid the liquid is the drop's disc outside it
-                        // (exactCylinderCap), not cut by the tangent at the base's middle
+  int solid = -1;
+  // On a circular solid the liquid is the drop's disc outside it (exactCylinderCap), not cut
+  // by the tangent at the base's middle; in a wedge (a solid's reflex vertex, `center` its
+  // apex, `wallNormal` its bisector) the wedge's part under the arc (exactWedgeCap).
+  enum class CapOn { Face, Circle, Wedge } capOn = CapOn::Face;
   double area = 0.0, thetaDeg = 90.0;
   Vec2 capCentre = Vec2::Zero(), wallNormal = Vec2::UnitY();  // normal into the fluid
   double capRadius = 0.0;
-  bool onCircle = false;  // a cap on a circular solid (the solid's sites hold no fluid)
+  double wedgeHalf = 0.0, wedgeChord = 0.0, capBulge = 1.0;  // a wedge's half-opening, the chord's
+                                                            // distance from the apex, Cap::bulge
 
   bool contains(const Vec2& p) const {
     switch (shape) {
       case Shape::Circle: return (p - center).squaredNorm() < radius * radius;
-      case Shape::Cap:
-        return (p - capCentre).squaredNorm() < capRadius * capRadius && (onCircle || wallNormal.dot(p - center) > 0.0);
+      case Shape::Cap: {
+        const bool inDisc = (p - capCentre).squaredNorm() < capRadius * capRadius;
+        if (capOn == CapOn::Circle) return inDisc;
+        if (capOn == CapOn::Face) return inDisc && wallNormal.dot(p - center) > 0.0;
+        const Vec2 q = p - center;
+        const double along = wallNormal.dot(q), across = std::abs(wallNormal.x() * q.y() - wallNormal.y() * q.x());
+        if (!(across < along * std::tan(wedgeHalf))) return false;  // outside the wedge
+        return capBulge > 0 ? along < wedgeChord || inDisc : along < wedgeChord && !(capBulge < 0 && inDisc);
+      }
       case Shape::Box: break;
     }
     return p.x() >= lo.x() && p.x() < hi.x() && p.y() >= lo.y() && p.y() < hi.y();
