@@ -128,6 +128,7 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
     for (size_t i = 0; i < ps.nFluid; ++i)
       if (ps.phase[i] == kLiquid && ps.hasPi[i] && w.height(ps.r[i]) >= band) outward += ps.gradC[i].dot(ps.r[i] - c);
     const double side = outward < 0 ? -1.0 : 1.0;
+    d.liquidOutsideFit = side < 0;
     d.contactAngleFitDeg = std::acos(std::clamp(side * cosine, -1.0, 1.0)) * kDeg;
     // Normal deviation: computed liquid normals vs the fitted circle's, above the band.
     double worst = 0.0;
@@ -269,9 +270,9 @@ Diagnostics measure(const Solver& solver) {
       com += ps.m[i] * ps.r[i];
       const Vec2 fromStart = ps.r[i] - drop->center;
       quadrupole += ps.m[i] * (fromStart.x() * fromStart.x() - fromStart.y() * fromStart.y());
-      if (dist < R - band && !nearWall(ps.r[i])) pIn += ps.p[i], nIn += 1;
+      if ((d.liquidOutsideFit ? dist > R + band : dist < R - band) && !nearWall(ps.r[i])) pIn += ps.p[i], nIn += 1;
       if (std::abs(rel.y()) < dx) extent = std::max(extent, std::abs(rel.x()) + 0.5 * dx);
-    } else if (dist > R + band && !nearWall(ps.r[i])) {
+    } else if ((d.liquidOutsideFit ? dist < R - band : dist > R + band) && !nearWall(ps.r[i])) {
       pOut += ps.p[i], nOut += 1;
     }
   }

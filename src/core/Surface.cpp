@@ -186,12 +186,26 @@ std::vector<SurfaceParticle> SurfacePiece::wallParticles(double dx, int layers) 
     };
     for (size_t i = 0; i < n; ++i) {
       const Vec2 &a = vertices_[i], &b = vertices_[(i + 1) % n];
-      const Vec2 e = b - a, in = Vec2(-e.y(), e.x()).normalized();  // left of the edge: into the solid
-      const int m = std::max(1, static_cast<int>(std::lround(e.norm() / dx)));
-      for (int j = 0; j < m; ++j) offer(a + (j + 0.5) / m * e + depth * in);
+      const Vec2 e = b - a, u = e.normalized(), in = Vec2(-u.y(), u.x());  // left of the edge: into the solid
+      const Vec2 ePrev = a - vertices_[(i + n - 1) % n], f = vertices_[(i + 2) % n] - b;
+      // The layer along this edge: the edge's offset by depth, between the offset lines'
+      // meeting points at convex corners (turning left by tau, the offset is shorter by
+      // depth tan(tau / 2)) and the perpendicular's foot at reflex ones. A convex corner's
+      // meeting point is a particle of the edge ending there (so layers turn a corner of any
+      // angle without a gap); at a reflex end the first and last are half a spacing in.
+      auto turn = [](const Vec2& p, const Vec2& q) { return std::atan2(cross(p, q), p.dot(q)); };
+      const double tauA = turn(ePrev, e), tauB = turn(e, f);
+      const bool convexA = tauA > 0, convexB = tauB > 0;
+      const Vec2 A = a + depth * in + (convexA ? depth * std::tan(0.5 * tauA) : 0.0) * u;
+      const Vec2 B = b + depth * in - (convexB ? depth * std::tan(0.5 * tauB) : 0.0) * u;
+      const double length = (B - A).dot(u), sA = convexA ? 1.0 : 0.5, sB = convexB ? 0.0 : 0.5;
+      if (length > 0.0) {
+        const int m = std::max(1, static_cast<int>(std::lround(length / dx + 1 - sA - sB)));
+        const double step = length / (m - 1 + sA + sB);
+        for (int j = 0; j < m; ++j) offer(A + (sA + j) * step * u);
+      }
       // A reflex vertex of the solid (a left turn of more than 180 degrees inside, i.e. the
       // next edge turns right): the layer follows an arc of radius depth around it.
-      const Vec2 f = vertices_[(i + 2) % n] - b;
       if (cross(e, f) < 0.0) {
         const Vec2 inNext = Vec2(-f.y(), f.x()).normalized();
         const double span = std::acos(std::clamp(in.dot(inNext), -1.0, 1.0));

@@ -241,6 +241,7 @@ void DropletSphNode::takeSnapshot(State state, const std::string& error) {
   snap_.sceneText = scene_.text;
   snap_.mirrors = mirrorSymmetry_ ? mirrorPlanes(scene_) : std::vector<MirrorPlane>{};
   snap_.scale = std::max(scene_.width(), scene_.height());
+  snap_.outlines = bodyOutlines(scene_);
 }
 
 // ------------------------------------------------------------------ registration
@@ -313,7 +314,7 @@ void DropletSphNode::onPublish(const ros::WallTimerEvent&) {
   header.stamp = ros::Time::now();
   header.frame_id = frameId_;
   particlesPub_.publish(toPointCloud2(s.frame, frameId_, header.stamp, s.mirrors));
-  markersPub_.publish(toMarkers(s.diag, s.mirrors, s.scale, frameId_, header.stamp));
+  markersPub_.publish(toMarkers(s.diag, s.mirrors, s.outlines, s.scale, frameId_, header.stamp));
   ContactAngle angle;
   angle.header = header;
   angle.sim_time = s.diag.time;

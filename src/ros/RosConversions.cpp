@@ -101,8 +101,21 @@ Frame fromPointCloud2(const sensor_msgs::PointCloud2& cloud) {
   return f;
 }
 
+std::vector<std::vector<Vec2>> bodyOutlines(const Scene& scene) {
+  std::vector<std::vector<Vec2>> out;
+  for (const Solid& solid : scene.solids) {
+    const SurfacePiece& piece = solid.surface;
+    std::vector<Vec2> line = piece.isCircle() ? std::vector<Vec2>{} : piece.vertices();
+    for (int k = 0; piece.isCircle() && k < 96; ++k) line.push_back(piece.at(piece.length() * k / 96));
+    if (!line.empty()) line.push_back(line.front());
+    out.push_back(std::move(line));
+  }
+  return out;
+}
+
 visualization_msgs::MarkerArray toMarkers(const Diagnostics& d, const std::vector<MirrorPlane>& mirrors,
-                                          double scale, const std::string& frameId, const ros::Time& stamp) {
+                                          const std::vector<std::vector<Vec2>>& outlines, double scale,
+                                          const std::string& frameId, const ros::Time& stamp) {
   visualization_msgs::MarkerArray array;
   visualization_msgs::Marker clear;
   clear.header.frame_id = frameId, clear.header.stamp = stamp;
@@ -130,6 +143,10 @@ visualization_msgs::MarkerArray toMarkers(const Diagnostics& d, const std::vecto
     m.points = {point(from), point(from + length * dir)};
     m.scale.x = 0.008 * scale, m.scale.y = 0.02 * scale, m.scale.z = 0.03 * scale;  // shaft, head
   };
+  for (const std::vector<Vec2>& outline : outlines) {
+    visualization_msgs::Marker& m = marker("bodies", visualization_msgs::Marker::LINE_STRIP, colour(0.6f, 0.6f, 0.6f));
+    for (const Vec2& p : outline) m.points.push_back(point(p));
+  }
   if (d.lineViews.empty()) return array;
   const Vec2 n = d.lineViews.front().wallNormal, base0 = d.lineViews.front().point;
   auto height = [&](const Vec2& p) { return n.dot(p - base0); };

@@ -71,7 +71,7 @@ TEST(RosConversions, MarkersShowTheFitTangentsAndBase) {
   v.point = Vec2(s, 0.0), v.towardGas = Vec2(1, 0), v.wallNormal = Vec2(0, 1);
   v.interface = Vec2(-std::cos(theta), std::sin(theta)), v.localDeg = 60.0;
   d.lineViews = {v};
-  const auto a = toMarkers(d, {{true, 0.0}}, 0.5, "droplet_sph", ros::Time(1.0));
+  const auto a = toMarkers(d, {{true, 0.0}}, {}, 0.5, "droplet_sph", ros::Time(1.0));
   ASSERT_FALSE(a.markers.empty());
   EXPECT_EQ(a.markers[0].action, visualization_msgs::Marker::DELETEALL);
   std::map<std::string, int> count;
@@ -92,6 +92,32 @@ TEST(RosConversions, MarkersShowTheFitTangentsAndBase) {
       EXPECT_NEAR(std::abs(m.points[0].x - m.points[1].x), 2 * s, 1e-12);  // the line to its image
       EXPECT_NEAR(m.points[0].x + m.points[1].x, 0.0, 1e-12);
     }
-    if (m.ns == "angles") EXPECT_NE(m.text.find("60.0 deg (imposed 60.0)"), std::string::npos) << m.text;
+    if (m.ns == "angles") {
+      EXPECT_NE(m.text.find("60.0 deg (imposed 60.0)"), std::string::npos) << m.text;
+    }
+  }
+}
+
+// Solid bodies are outlined in rviz (issue 14) even with no drop on a wall: a box as its four
+// corners closed, a circle as 96 chords whose ends lie on it (round-off).
+TEST(RosConversions, MarkersOutlineTheSolidBodies) {
+  Scene scene;
+  Solid box, rod;
+  box.surface = SurfacePiece::polygon({Vec2(0.2, 0.2), Vec2(0.8, 0.2), Vec2(0.8, 0.4), Vec2(0.2, 0.4)});
+  rod.surface = SurfacePiece::circle(Vec2(0.5, 0.7), 0.1);
+  scene.solids = {box, rod};
+  const auto outlines = bodyOutlines(scene);
+  ASSERT_EQ(outlines.size(), 2u);
+  ASSERT_EQ(outlines[0].size(), 5u);
+  EXPECT_EQ(outlines[0].front(), outlines[0].back());
+  EXPECT_EQ(outlines[0][2], Vec2(0.8, 0.4));
+  ASSERT_EQ(outlines[1].size(), 97u);
+  for (const Vec2& p : outlines[1]) EXPECT_NEAR((p - Vec2(0.5, 0.7)).norm(), 0.1, 1e-12);
+  const auto a = toMarkers(Diagnostics{}, {}, outlines, 1.0, "droplet_sph", ros::Time(1.0));
+  ASSERT_EQ(a.markers.size(), 3u);  // DELETEALL, then one strip per body
+  for (size_t k = 1; k < 3; ++k) {
+    EXPECT_EQ(a.markers[k].ns, "bodies");
+    EXPECT_EQ(a.markers[k].type, visualization_msgs::Marker::LINE_STRIP);
+    EXPECT_EQ(a.markers[k].points.size(), outlines[k - 1].size());
   }
 }

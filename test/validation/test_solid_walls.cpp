@@ -51,3 +51,22 @@ TEST(SolidWalls, DropOnAPlateTiltedBy30EqualsTheFloorCase) {
   // Both near the exact cap of 60 degrees: within the closure's stated 3 degrees.
   EXPECT_NEAR(plate.m.at("contact_angle_fit_deg"), 60.0, 3.0);
 }
+
+TEST(SolidWalls, DropInA60DegreeWedgeTakesTheExactShape) {
+  // config/scenes/wedge.yaml (the relax60 drop as the exact 90-degree drop in a 60-degree V
+  // notch of a solid polygon, relaxing to theta_D, no gravity) at 0.5/20 to t = 4 against the
+  // exact shape of its own area (exactWedgeCap): at 30 degrees a concave meniscus, at 120 a
+  // drop. Measured (commit after f1580c4): 30: wetted -1.1%, height -1.8%, pressure jump
+  // -1.93 against -1.886 (+2.4%); 120: wetted +1.2%, height -0.5%, jump 4.458 against 4.459.
+  // Tolerances: the wetted length 2% (the goal the issue sets for the cylinder), the height
+  // 2.5% and the jump 5% (the coarse resolution's measured error with room for the thread
+  // count's round-off). The jump's sign checks that the meniscus is read as one (the liquid
+  // outside its fitted circle); the study at 0.5/30 is bench/wedge.sh.
+  for (const char* deg : {"30", "120"}) {
+    const PlateRun r = run("config/scenes/wedge.yaml", {{"resolution.dx", "0.5/20"}, {"wetting.theta_deg", deg}, {"time.end", "4"}});
+    EXPECT_NEAR(r.m.at("spread_factor") / r.m.at("spread_factor_exact"), 1.0, 0.02) << deg;
+    EXPECT_NEAR(r.m.at("drop_height") / r.m.at("drop_height_exact"), 1.0, 0.025) << deg;
+    EXPECT_NEAR(r.m.at("pressure_jump") / r.m.at("pressure_jump_exact"), 1.0, 0.05) << deg;
+    EXPECT_EQ(r.m.at("pressure_jump_exact") < 0, std::string(deg) == "30") << deg;
+  }
+}

@@ -41,7 +41,8 @@ struct Diagnostics {
                                   // same for a full, half or quarter drop (mirror images add to it
                                   // what the modelled part holds); zero for a circle
   double pressureJump = NAN;      // mean p of liquid with |r - c| < R - support minus mean p
-                                  // of gas with |r - c| > R + support (method.md 5, laplace)
+                                  // of gas with |r - c| > R + support (method.md 5, laplace);
+                                  // the sides swapped for a meniscus (liquidOutsideFit)
   double capillaryNumber = NAN;   // mu_liquid |u|max / alpha, |u|max over all fluid (spurious currents at rest)
   double capillaryNumberLiquid = NAN;  // the same with |u|max over the liquid only
   size_t interfaceParticles = 0;  // fluid particles carrying a surface stress
@@ -65,6 +66,7 @@ struct Diagnostics {
   double dropHeight = NAN;           // highest interface point above the wall
   Vec2 fitCentre = Vec2::Constant(NAN);
   double fitRadius = NAN;
+  bool liquidOutsideFit = false;     // the liquid lies outside the fitted circle (a concave meniscus)
   double maxNormalDeviationDeg = NAN;  // computed vs exact (fitted circle) normals, above the band
   std::vector<LineView> lineViews;    // the wetted wall's lines inside the domain
   std::vector<double> wallShear;     // du/dn of the first fluid layer, binned from the drop

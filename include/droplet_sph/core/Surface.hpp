@@ -67,10 +67,12 @@ class SurfacePiece {
 
   // Wall particles filling the solid from its surface to depth layers * dx: layer k lies at
   // depth (k + 1/2) dx, along the surface at a spacing as close to dx as a whole number of
-  // particles per edge (or per circle) allows. At a corner where the solid is convex the
-  // deeper layers shorten, and a particle that comes closer than dx/2 to another of its
-  // layer is left out; where the solid is reflex (a groove's bottom) each layer follows a
-  // circular arc of its depth around the vertex. A circle is filled to its centre at most.
+  // particles per edge (or per circle) allows. At a corner where the solid is convex each
+  // layer is the edges' offset lines up to where they meet, with a particle there (no gap at
+  // a corner of any angle); where the solid is reflex (a groove's bottom) each layer follows
+  // a circular arc of its depth around the vertex. A particle closer than dx/2 to another of
+  // its layer, or more than dx/4 off its depth (a feature thinner than the layers), is left
+  // out. A circle is filled to its centre at most.
   // Closed pieces only (a half-plane's particles are the domain lattice's: Solver).
   std::vector<SurfaceParticle> wallParticles(double dx, int layers) const;
 

@@ -50,6 +50,7 @@ private:
     std::string sceneText;
     std::vector<MirrorPlane> mirrors;  // the scene's symmetry planes (~mirror_symmetry)
     double scale = 1.0;                // the domain's larger side, for marker sizes
+    std::vector<std::vector<Vec2>> outlines;  // the solid bodies' surfaces (bodyOutlines)
   };
 
   void solverLoop();

@@ -28,11 +28,17 @@ sensor_msgs::PointCloud2 toPointCloud2(const Frame& frame, const std::string& fr
 // Back to a frame (float32 precision; id and time are not carried; mirror images left out).
 Frame fromPointCloud2(const sensor_msgs::PointCloud2& cloud);
 
+// Each solid body's surface as a closed line for rviz (issue 14): a polygon's vertices with
+// the first repeated, a circle as 96 chords.
+std::vector<std::vector<Vec2>> bodyOutlines(const Scene& scene);
+
 // What the contact-angle numbers mean, for rviz: the fitted circle, at each contact line the
 // wall tangent and the interface tangent with the measured and imposed angles as text, and
-// the base D (mirror images drawn too). `scale` is a length of the scene (line widths,
-// arrow and text sizes follow it). The first marker clears the previous set.
+// the base D (mirror images drawn too); the bodies' outlines whether or not a drop touches a
+// wall. `scale` is a length of the scene (line widths, arrow and text sizes follow it). The
+// first marker clears the previous set.
 visualization_msgs::MarkerArray toMarkers(const Diagnostics& d, const std::vector<MirrorPlane>& mirrors,
-                                          double scale, const std::string& frameId, const ros::Time& stamp);
+                                          const std::vector<std::vector<Vec2>>& outlines, double scale,
+                                          const std::string& frameId, const ros::Time& stamp);
 
 }  // namespace droplet_sph
