@@ -5,4 +5,5 @@ frame_id: droplet_sph # the cloud's frame: set it as rviz's fixed frame, no TF n
 autostart: true       # start stepping at once; false: wait for control start
 exit_at_end: false    # shut the node down when the scene's end time is reached
 output_dir: ""        # if set: run.h5, run.xdmf, summary.json there, as droplet_sph_run writes
+max_cloud_points: 250000 # the PointCloud2 takes every k-th particle above this many (0: all)
 checkpoint_every: 0.0 # if > 0 (sim time) and output_dir is set: output_dir/checkpoint.h5, atomically

@@ -1,5 +1,6 @@
 #include "droplet_sph/core/CellGrid.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace droplet_sph {
@@ -29,8 +30,25 @@ void CellGrid::build(const std::vector<Vec2>& r, const Vec2& lo, const Vec2& hi,
 
 int CellGrid::cellOf(const Vec2& p) const { return cellY(p.y()) * nx_ + cellX(p.x()); }
 
+void PairList::findMirrors() {
+  const long nRows = static_cast<long>(rows());
+  mirror.resize(j.size());
+#pragma omp parallel for schedule(dynamic, 256)
+  for (long i = 0; i < nRows; ++i)
+    for (uint32_t k = start[i]; k < start[i + 1]; ++k) {
+      const int32_t other = j[k];
+      mirror[k] = -1;
+      if (other >= nRows) continue;
+      // Row `other` is ascending: look i up in it.
+      const auto first = j.begin() + start[other], last = j.begin() + start[other + 1];
+      const auto at = std::lower_bound(first, last, static_cast<int32_t>(i));
+      if (at != last && *at == i) mirror[k] = static_cast<int32_t>(at - j.begin());
+    }
+}
+
 void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
   support2 = kernel.support() * kernel.support();
+  if (mirror.size() != j.size()) findMirrors();  // a list filled by hand
   const long nRows = static_cast<long>(rows());
   const double norm = kernel.norm(), gradNorm = kernel.gradNorm(), invH = kernel.invH(), s2 = support2;
   const uint32_t* row0 = start.data();
@@ -38,6 +56,7 @@ void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
   const Vec2* pos0 = r.data();
   double* w0 = W.data();
   double* fr0 = Fr.data();
+  const int32_t* mirror0 = mirror.data();
   kernel.withShape([&](auto shape) {
     // Dynamic: rows differ in cost (wall rows see only fluid), and a static split of the
     // cell-sorted rows gives one thread the drop and the other the gas (measured: 1.1x
@@ -47,12 +66,15 @@ void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
       // Per-row copies of the pointers and constants: read through the shared ones, the loop
       // reloaded them after every store (12% of its time).
       const int32_t* __restrict nb = nb0;
+      const int32_t* __restrict twin = mirror0;
       const Vec2* __restrict pos = pos0;
       double* __restrict wOut = w0;
       double* __restrict frOut = fr0;
       const double cn = norm, cg = gradNorm, ci = invH, cs2 = s2;
       const double xi = pos[i].x(), yi = pos[i].y();
       for (uint32_t k = row0[i]; k < row0[i + 1]; ++k) {
+        const int32_t m = twin[k];
+        if (m >= 0 && nb[k] < i) continue;  // the row of nb[k] (< i) writes this entry
         const double ddx = xi - pos[nb[k]].x(), ddy = yi - pos[nb[k]].y();
         const double d2 = ddx * ddx + ddy * ddy;
         const double d = std::sqrt(d2);
@@ -65,6 +87,7 @@ void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
         const double in = d2 < cs2 ? 1.0 : 0.0;
         wOut[k] = in * (cn * w);
         frOut[k] = in * (cg * dw / d);
+        if (m >= 0) wOut[m] = wOut[k], frOut[m] = frOut[k];
       }
     }
   });

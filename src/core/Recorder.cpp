@@ -148,23 +148,26 @@ void Recorder::writeRow(const Diagnostics& d) {
   h5_->appendTimeseries(row);
 }
 
-Frame makeFrame(const Solver& solver) {
+Frame makeFrame(const Solver& solver, size_t maxPoints) {
   const ParticleSet& ps = solver.particles();
-  const size_t n = ps.nFluid + ps.nWall;  // ghosts are images, not data
+  const size_t all = ps.nFluid + ps.nWall;  // ghosts are images, not data
+  const size_t stride = maxPoints > 0 && all > maxPoints ? (all + maxPoints - 1) / maxPoints : 1;
+  const size_t n = (all + stride - 1) / stride;
   Frame f;
   f.time = solver.time();
   f.x.resize(n), f.y.resize(n), f.vx.resize(n), f.vy.resize(n), f.p.resize(n), f.rho.resize(n);
   f.phase.resize(n), f.id.resize(n);
-  for (size_t i = 0; i < n; ++i) {
+  for (size_t k = 0; k < n; ++k) {
+    const size_t i = k * stride;
     const bool wall = ps.isWall(i);
-    f.x[i] = ps.r[i].x();
-    f.y[i] = ps.r[i].y();
-    f.vx[i] = wall ? 0.0 : ps.v[i].x();  // walls are fixed; their v is only a viscous image
-    f.vy[i] = wall ? 0.0 : ps.v[i].y();
-    f.p[i] = ps.p[i];
-    f.rho[i] = ps.rho[i];
-    f.phase[i] = ps.phase[i];
-    f.id[i] = ps.id[i];
+    f.x[k] = ps.r[i].x();
+    f.y[k] = ps.r[i].y();
+    f.vx[k] = wall ? 0.0 : ps.v[i].x();  // walls are fixed; their v is only a viscous image
+    f.vy[k] = wall ? 0.0 : ps.v[i].y();
+    f.p[k] = ps.p[i];
+    f.rho[k] = ps.rho[i];
+    f.phase[k] = ps.phase[i];
+    f.id[k] = ps.id[i];
   }
   return f;
 }

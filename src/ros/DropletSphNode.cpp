@@ -52,6 +52,12 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   pnh.param("autostart", autostart_, true);
   pnh.param("exit_at_end", exitAtEnd_, false);
   pnh.param("checkpoint_every", checkpointEvery_, 0.0);
+  int maxCloud = 250000;
+  pnh.param("max_cloud_points", maxCloud, maxCloud);
+  if (maxCloud != 0 && !(maxCloud >= 1000 && maxCloud <= 100000000))
+    throw std::runtime_error("parameter ~max_cloud_points = " + std::to_string(maxCloud) +
+                             ": allowed range [1000, 100000000], or 0 for every particle");
+  maxCloudPoints_ = static_cast<size_t>(maxCloud);
   if (!(checkpointEvery_ >= 0.0 && std::isfinite(checkpointEvery_)))
     throw std::runtime_error("parameter ~checkpoint_every = " + std::to_string(checkpointEvery_) +
                              ": allowed range [0, inf) (sim time; 0 = off)");
@@ -228,7 +234,7 @@ void DropletSphNode::solverLoop() {
 }
 
 void DropletSphNode::takeSnapshot(State state, const std::string& error) {
-  Frame frame = makeFrame(*solver_);
+  Frame frame = makeFrame(*solver_, maxCloudPoints_);
   const Diagnostics diag = measure(*solver_);
   std::lock_guard<std::mutex> lock(snapMutex_);
   snap_.frame = std::move(frame);

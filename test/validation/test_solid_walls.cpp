@@ -33,10 +33,10 @@ PlateRun run(const std::string& file, const Overrides& o) {
 TEST(SolidWalls, DropOnAPlateTiltedBy30EqualsTheFloorCase) {
   // config/scenes/tilted_wall.yaml (a solid slab turned by 30 degrees, the relax60 drop as a
   // 90-degree cap on it relaxing to theta_D = 60, no gravity) against tilted_wall_floor.yaml
-  // (the same on the domain floor), both to t = 4.4. Measured (commit of 2026-12-17, the
-  // lattice sites nearer the slab than dx/2 moved out to dx/2, eq. 13 colours off the line
-  // from the loop): floor 60.47 degrees, D/D0 1.3802; tilted 59.49, 1.3849 (-0.98 degrees,
-  // +0.34%); the issue's goal is 0.5 degree and 0.5%. Tolerances 1.5 degrees and 1%: the
+  // (the same on the domain floor), both to t = 4.4. Measured (2026-12-17, commit 0791db1:
+  // wall layers through convex corners at the offset lines' meeting point): floor 60.47
+  // degrees, D/D0 1.3802; tilted 59.48, 1.3851 (-0.99 degree, +0.36%); the issue's goal is
+  // 0.5 degree and 0.5% at t = 10 (met there, bench/tilted_wall.sh: -0.08, -0.16%). Tolerances 1.5 degrees and 1%: the
   // measured gap with room for the thread count's round-off; without the dx/2 rule the
   // plate came out 2.4 degrees and 2.5% off even untilted.
   const Overrides o{{"resolution.dx", "0.5/30"}};
@@ -56,8 +56,9 @@ TEST(SolidWalls, DropInA60DegreeWedgeTakesTheExactShape) {
   // config/scenes/wedge.yaml (the relax60 drop as the exact 90-degree drop in a 60-degree V
   // notch of a solid polygon, relaxing to theta_D, no gravity) at 0.5/20 to t = 4 against the
   // exact shape of its own area (exactWedgeCap): at 30 degrees a concave meniscus, at 120 a
-  // drop. Measured (commit after f1580c4): 30: wetted -1.1%, height -1.8%, pressure jump
-  // -1.93 against -1.886 (+2.4%); 120: wetted +1.2%, height -0.5%, jump 4.458 against 4.459.
+  // drop. Measured (2026-12-17, commit 0791db1): 30: wetted -0.61%, height -1.35%, pressure
+  // jump -1.929 against -1.886 (+2.3%); 120: wetted +0.75%, height -0.55%, jump 4.452
+  // against 4.459 (-0.1%).
   // Tolerances: the wetted length 2% (the goal the issue sets for the cylinder), the height
   // 2.5% and the jump 5% (the coarse resolution's measured error with room for the thread
   // count's round-off). The jump's sign checks that the meniscus is read as one (the liquid

@@ -13,8 +13,10 @@
 
 namespace droplet_sph {
 
-// The fluid and wall particles of the current state (ghosts left out).
-Frame makeFrame(const Solver& solver);
+// The fluid and wall particles of the current state (ghosts left out). With maxPoints > 0 and
+// more particles than that, every k-th (k = ceil(n / maxPoints); the fluid is kept sorted by
+// cell, so the subset covers the domain evenly): a decimated view for display (issue 16).
+Frame makeFrame(const Solver& solver, size_t maxPoints = 0);
 
 // Times k * interval (k = 0, 1, ...) for periodic output: due(t) is true once t has reached
 // the next of them, which then moves past t. A slack of 1e-9 max(1, t) keeps a time hit by

@@ -81,6 +81,7 @@ private:
   bool mirrorSymmetry_ = true;
   std::string outputDir_;
   double publishRate_ = 10.0;
+  size_t maxCloudPoints_ = 250000;  // ~max_cloud_points: the cloud is decimated above it (0: never)
   double checkpointEvery_ = 0.0;  // sim time between checkpoints (0: none)
   Schedule checkpoints_;
   bool autostart_ = true, exitAtEnd_ = false;
