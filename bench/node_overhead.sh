@@ -5,7 +5,8 @@
 # on), ROUNDS times alternating (default 2), on one machine. Per run: wall time, particle-
 # steps/s (fluid particles x steps / wall, from summary.json), real-time factor; the node's
 # throughput against the CLI's mean; the CPU seconds of the recorder. Node environment:
-# NODE_ENV (e.g. "OMP_WAIT_POLICY=active") to compare settings. Prints a Markdown table.
+# NODE_ENV (e.g. "OMP_WAIT_POLICY=passive") to compare settings; RECORD=0 runs the node without
+# the recorder, NODE_ARGS adds roslaunch arguments. Prints a Markdown table.
 #   bash bench/node_overhead.sh [ROUNDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -28,13 +29,15 @@ for r in $(seq 1 "$ROUNDS"); do
     > "$OUT/cli$r.log" 2>&1
   mkdir -p "$OUT/node$r"
   env OMP_NUM_THREADS=$THREADS ${NODE_ENV:-} roslaunch -p "$PORT" droplet_sph droplet_sph.launch exit_at_end:=true \
-    scene:="$PWD/$OUT/scene.yaml" record:="$PWD/$OUT/node$r/run.bag" output_dir:="$PWD/$OUT/node$r" \
+    scene:="$PWD/$OUT/scene.yaml" output_dir:="$PWD/$OUT/node$r" ${NODE_ARGS:-} \
+    $( [[ ${RECORD:-1} == 1 ]] && echo record:="$PWD/$OUT/node$r/run.bag" ) \
     > "$OUT/node$r.log" 2>&1 &
   LAUNCH=$!
   cpu=0
   while kill -0 $LAUNCH 2>/dev/null; do  # the recorder's CPU time, read while it lives
-    pid=$(pgrep -f "record -O $PWD/$OUT/node$r/run.bag" | head -1 || true)
-    [[ -n "$pid" ]] && c=$(ps -o times= -p "$pid" 2>/dev/null | tr -d ' ') && [[ -n "$c" ]] && cpu=$c
+    pid=$(pgrep -f "rosbag/record -O $PWD/$OUT/node$r/run.bag" | head -1 || true)
+    [[ -n "$pid" ]] && c=$(awk -v tck="$(getconf CLK_TCK)" '{print ($14 + $15) / tck}' "/proc/$pid/stat" 2>/dev/null) \
+      && [[ -n "$c" ]] && cpu=$c
     sleep 1
   done
   wait $LAUNCH || echo "node_overhead: roslaunch round $r exited nonzero (see $OUT/node$r.log)"

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <future>
 
 #include "droplet_sph/ContactAngle.h"
 #include "droplet_sph/SolverStatus.h"
@@ -71,22 +72,47 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   if (scenePath.empty() == sceneYaml.empty())
     throw std::runtime_error("give exactly one of the parameters ~scene (a path) or ~scene_yaml (inline YAML)");
   scene_ = scenePath.empty() ? loadSceneText(sceneYaml) : loadSceneFile(scenePath);  // SceneError is one line
-  solver_ = std::make_unique<Solver>(scene_);
-  initialMass_ = totalMass(*solver_);
-  if (!outputDir_.empty()) {
-    recorder_ = std::make_unique<Recorder>(outputDir_, scene_);
-    recorder_->observe(*solver_);
-  }
-  state_ = autostart_ ? State::Running : State::Idle;
-  takeSnapshot(state_, "");
 
-  pnh_ = pnh;
-  showWetting(scene_.wetting, inForce_);  // live tuning starts from the scene and the parameters
-  inForce_.publish_rate = publishRate_, inForce_.paused = !autostart_;
-  advertiseAll();
-  timer_ = nh.createWallTimer(ros::WallDuration(1.0 / publishRate_), &DropletSphNode::onPublish, this);
-  masterWatch_ = nh.createWallTimer(ros::WallDuration(1.0), &DropletSphNode::onMasterWatch, this);
-  worker_ = std::thread(&DropletSphNode::solverLoop, this);
+  // The solver is built, measured and stepped on one thread, the solver thread: had this
+  // thread built it, its OpenMP team would stay beside the solver thread's, libgomp would count
+  // more threads than cores and stop spinning at barriers (a futex sleep and wake-up at every
+  // parallel region: the node ran at 0.64-0.72 of the CLI's throughput, bench/node_overhead.sh).
+  std::promise<void> built, go;
+  std::future<void> builtDone = built.get_future();
+  std::shared_future<void> goSignal = go.get_future().share();
+  worker_ = std::thread([this, &built, goSignal] {
+    try {
+      solver_ = std::make_unique<Solver>(scene_);
+      initialMass_ = totalMass(*solver_);
+      if (!outputDir_.empty()) {
+        recorder_ = std::make_unique<Recorder>(outputDir_, scene_);
+        recorder_->observe(*solver_);
+      }
+      state_ = autostart_ ? State::Running : State::Idle;
+      takeSnapshot(state_, "");
+      built.set_value();
+    } catch (...) {
+      built.set_exception(std::current_exception());
+      return;
+    }
+    goSignal.wait();  // topics and timers first, as before the thread stepped
+    if (!quit_) solverLoop();
+  });
+  try {
+    builtDone.get();  // the set-up's exception, if any
+    pnh_ = pnh;
+    showWetting(scene_.wetting, inForce_);  // live tuning starts from the scene and the parameters
+    inForce_.publish_rate = publishRate_, inForce_.paused = !autostart_;
+    advertiseAll();
+    timer_ = nh.createWallTimer(ros::WallDuration(1.0 / publishRate_), &DropletSphNode::onPublish, this);
+    masterWatch_ = nh.createWallTimer(ros::WallDuration(1.0), &DropletSphNode::onMasterWatch, this);
+  } catch (...) {
+    quit_ = true;
+    go.set_value();
+    worker_.join();
+    throw;
+  }
+  go.set_value();
   ROS_INFO("droplet_sph_node: scene '%s', %zu fluid + %zu wall particles, publishing at %.1f Hz in frame '%s'",
            scene_.name.c_str(), solver_->particles().nFluid, solver_->particles().nWall, publishRate_,
            frameId_.c_str());
@@ -106,7 +132,9 @@ void DropletSphNode::solverLoop() {
   auto lastSnap = clock::now(), rateStart = clock::now();
   long rateSteps = 0;
   double rateSim = 0.0, stepsPerS = 0.0, rtf = 0.0;
-  const auto snapEvery = std::chrono::duration<double>(0.5 / publishRate_);
+  // A fresh state for each publication (the timer and this loop drift apart by at most one
+  // period); each snapshot measures the drop (Diagnostics) on this thread.
+  const auto snapEvery = std::chrono::duration<double>(1.0 / publishRate_);
   while (!quit_) {
     State state;
     std::string error;

@@ -1,0 +1,54 @@
+#!/usr/bin/env bash
+# Throughput of this build against an earlier commit, side by side (issue 16 item 3; not in
+# CI): config/scenes/relax60.yaml (0.5/65, the full two-phase corrected model) to sim time END
+# (default 0.5) with each build, alternating, ROUNDS times (default 3), at 2 threads and at 1.
+# The earlier commit is built core-only (Release) in a git worktree, $TMPDIR/droplet_sph_bench_base_COMMIT
+# (kept for the next call; outside the checkout, where rospack would find a second package). Per run: the solver's particle-steps/s (fluid particles x steps over the
+# solver phases of summary.json's time split: set-up and output left out); then the medians,
+# the speed-up and each build's 1 -> 2 thread scaling, with the machine's lscpu model name.
+#   bash bench/throughput_ab.sh [COMMIT] [ROUNDS]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+BASE=${1:-11213a0}
+ROUNDS=${2:-3}
+END=${END:-0.5}
+OUT=bench/out/throughput_ab
+rm -rf "$OUT" && mkdir -p "$OUT"
+[[ -x devel/lib/droplet_sph/droplet_sph_run ]] || bash scripts/build.sh >&2
+WT=${TMPDIR:-/tmp}/droplet_sph_bench_base_$BASE
+if [[ ! -x $WT/build/devel/lib/droplet_sph/droplet_sph_run ]]; then
+  [[ -d $WT ]] || git worktree add -f "$WT" "$BASE" > /dev/null
+  cmake -S "$WT" -B "$WT/build" -DCMAKE_BUILD_TYPE=Release -DDROPLET_SPH_WITH_ROS=OFF -DDROPLET_SPH_BUILD_BENCH=OFF \
+    > "$OUT/base_cmake.log" 2>&1
+  cmake --build "$WT/build" -j "$(nproc)" --target droplet_sph_run > "$OUT/base_build.log" 2>&1
+fi
+declare -A BIN=([base]=$WT/build/devel/lib/droplet_sph/droplet_sph_run [head]=devel/lib/droplet_sph/droplet_sph_run)
+for r in $(seq 1 "$ROUNDS"); do
+  for t in 2 1; do
+    for b in base head; do
+      "${BIN[$b]}" config/scenes/relax60.yaml --out "$OUT/${b}_t${t}_$r" --threads "$t" --end-time "$END" > "$OUT/${b}_t${t}_$r.log" 2>&1
+    done
+  done
+done
+/usr/bin/python3 - "$OUT" "$ROUNDS" "$BASE" "$(git rev-parse --short HEAD)" "$(lscpu | sed -n 's/^Model name: *//p')" <<'PY'
+import json, statistics, sys
+out, rounds, base, head, cpu = sys.argv[1], int(sys.argv[2]), sys.argv[3], sys.argv[4], sys.argv[5]
+def rate(name):
+    s = json.load(open(f"{out}/{name}/summary.json"))
+    solver = sum(v for k, v in s["time_split_s"].items() if k != "diagnostics_output")
+    return s["particles"] * s["steps"] / solver, s
+med = {}
+print(f"machine: {cpu}; relax60 0.5/65; {base} (base) against {head} (head), alternating")
+print("| threads | build | M particle-steps/s per round | median |")
+print("|---|---|---|---|")
+for t in (2, 1):
+    for b in ("base", "head"):
+        rs = [rate(f"{b}_t{t}_{r}")[0] / 1e6 for r in range(1, rounds + 1)]
+        med[b, t] = statistics.median(rs)
+        print(f"| {t} | {b} | {', '.join(f'{x:.2f}' for x in rs)} | {med[b, t]:.2f} |")
+print(f"speed-up head / base: {med['head', 2] / med['base', 2]:.2f}x at 2 threads, {med['head', 1] / med['base', 1]:.2f}x at 1")
+print(f"scaling 1 -> 2 threads: base {med['base', 2] / med['base', 1]:.2f}x, head {med['head', 2] / med['head', 1]:.2f}x")
+a, b = rate(f"base_t2_1")[1], rate(f"head_t2_1")[1]
+for k in ("contact_angle_fit_deg", "spread_factor"):
+    print(f"{k}: base {a.get(k)}, head {b.get(k)}")
+PY
