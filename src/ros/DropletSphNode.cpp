@@ -262,7 +262,9 @@ void DropletSphNode::solverLoop() {
 }
 
 void DropletSphNode::takeSnapshot(State state, const std::string& error) {
-  Frame frame = makeFrame(*solver_, maxCloudPoints_);
+  // The cloud holds each particle once per image (2^planes): the limit is on its points.
+  const std::vector<MirrorPlane> mirrors = mirrorSymmetry_ ? mirrorPlanes(scene_) : std::vector<MirrorPlane>{};
+  Frame frame = makeFrame(*solver_, maxCloudPoints_ >> mirrors.size());
   const Diagnostics diag = measure(*solver_);
   std::lock_guard<std::mutex> lock(snapMutex_);
   snap_.frame = std::move(frame);
@@ -273,7 +275,7 @@ void DropletSphNode::takeSnapshot(State state, const std::string& error) {
   snap_.massDrift = initialMass_ > 0 ? (diag.massLiquid + diag.massGas - initialMass_) / initialMass_ : 0.0;
   snap_.lastError = error;
   snap_.sceneText = scene_.text;
-  snap_.mirrors = mirrorSymmetry_ ? mirrorPlanes(scene_) : std::vector<MirrorPlane>{};
+  snap_.mirrors = mirrors;
   snap_.scale = std::max(scene_.width(), scene_.height());
   snap_.outlines = bodyOutlines(scene_);
 }
