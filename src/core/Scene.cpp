@@ -412,6 +412,16 @@ std::vector<Solid> readSolid(const Scene& s, MapReader& r, const std::string& sh
              "] must lie inside the domain [" + num(s.xmin) + ", " + num(s.xmax) + "] x [" + num(s.ymin) + ", " +
              num(s.ymax) + "]");
   solid.thetaDeg = r.number("theta_deg", std::nan(""), 0, 180, true, true);
+  if (r.has("theta_a_deg") != r.has("theta_r_deg")) {
+    const std::string missing = r.has("theta_a_deg") ? "theta_r_deg" : "theta_a_deg";
+    fail(r.key(missing), r.child(missing), "required key is missing: a body's hysteresis pair is theta_a_deg and theta_r_deg together");
+  }
+  solid.thetaADeg = r.number("theta_a_deg", std::nan(""), 0, 180, true, true);
+  solid.thetaRDeg = r.number("theta_r_deg", std::nan(""), 0, 180, true, true);
+  if (solid.thetaRDeg > solid.thetaADeg)
+    fail(r.key("theta_r_deg"), r.child("theta_r_deg"), "must not exceed theta_a_deg = " + num(solid.thetaADeg));
+  if (solid.ownHysteresis() && (!std::isnan(solid.thetaDeg) || r.has("segments")))
+    fail(r.key("theta_a_deg"), r.child("theta_a_deg"), "a body takes theta_deg / segments (static law) or theta_a_deg / theta_r_deg (hysteresis), not both");
   if (r.has("segments") && !pillars.empty())
     fail(r.key("segments"), r.child("segments"), "a pillars row takes one theta_deg (each pillar has its own surface coordinate)");
   if (r.has("segments")) {
@@ -656,6 +666,10 @@ Scene buildScene(const YAML::Node& root) {
     if (solid.ownWettability() &&
         (s.wetting.model != WettingProps::Model::Corrected || s.wetting.law != WettingProps::AngleLaw::Static))
       throw SceneError("scene: " + solid.key + ": a body's own theta_deg or segments need wetting.model corrected with angle_law static");
+  for (const Solid& solid : s.solids)
+    if (solid.ownHysteresis() &&
+        (s.wetting.model != WettingProps::Model::Corrected || s.wetting.law != WettingProps::AngleLaw::Hysteresis))
+      throw SceneError("scene: " + solid.key + ": a body's own theta_a_deg / theta_r_deg need wetting.model corrected with angle_law hysteresis");
   if (top.has("velocity_field")) {
     MapReader vf(top.child("velocity_field"), "velocity_field");
     vf.text("type", std::nullopt, {"mode2_eq14"});

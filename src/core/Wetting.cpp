@@ -296,11 +296,15 @@ void Wetting::update(ParticleSet& ps, double time) {
       lineTheta_[l] = scene_.solids[b].thetaAtDeg(lines_[l].s, theta_ * 180.0 / kPi) * kPi / 180.0;
   if (std::isfinite(thetaAdv_)) {
     const double alpha = scene_.surfaceTension.alpha, k = wp.pinningStiffness * alpha / scene_.dx;
-    const double fAdv = alpha * std::cos(thetaAdv_), fRec = alpha * std::cos(thetaRec_);
     std::vector<LineAnchor> next;
     double sum = 0.0;
     for (size_t l = 0; l < lines_.size(); ++l) {
       const ContactLine& cl = lines_[l];
+      // The window of the surface under the line: a body's own pair, else the scene's.
+      const int b = walls_[cl.wall].solid;
+      const bool own = b >= 0 && scene_.solids[b].ownHysteresis();
+      const double fAdv = alpha * std::cos(own ? scene_.solids[b].thetaADeg * kPi / 180.0 : thetaAdv_);
+      const double fRec = alpha * std::cos(own ? scene_.solids[b].thetaRDeg * kPi / 180.0 : thetaRec_);
       const double u = cl.point.dot(cl.towardGas);
       // Its anchor: that of the nearest line of the same wall and orientation within 2 dx last
       // step, else a new one here at the middle of the window.

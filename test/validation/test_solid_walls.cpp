@@ -71,3 +71,17 @@ TEST(SolidWalls, DropInA60DegreeWedgeTakesTheExactShape) {
     EXPECT_EQ(r.m.at("pressure_jump_exact") < 0, std::string(deg) == "30") << deg;
   }
 }
+
+TEST(SolidWalls, ABodysOwnHysteresisPairSetsItsLines) {
+  // The 30-degree tilted plate of the first test with angle_law hysteresis: the scene's pair
+  // [85, 95] holds a 90-degree cap (measured 90.62 at t = 4.4), the slab's own pair
+  // theta_r 40 / theta_a 70 lets it advance to theta_a. Measured (2026-12-17, 0.5/30, t = 4.4):
+  // 69.23 degrees, D/D0 1.2482 (the same cap on the domain floor, cap_hysteresis.yaml: 70.6).
+  // Tolerance 1.5 degrees about 70: the advancing line stops within the floor case's 0.6 with
+  // room; the scene's window lies 15 degrees off.
+  const PlateRun r = run("config/scenes/tilted_wall.yaml",
+                         {{"resolution.dx", "0.5/30"}, {"bodies.0.rotate_deg", "30"}, {"wetting.angle_law", "hysteresis"},
+                          {"wetting.theta_a_deg", "95"}, {"wetting.theta_r_deg", "85"}, {"bodies.0.theta_a_deg", "70"},
+                          {"bodies.0.theta_r_deg", "40"}});
+  EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 70.0, 1.5);
+}

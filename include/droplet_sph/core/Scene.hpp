@@ -92,7 +92,10 @@ struct Solid {
   };
   double thetaDeg = std::nan("");
   std::vector<Segment> segments;
+  // Or its own hysteresis pair (with angle_law hysteresis): theta_r_deg <= theta_a_deg.
+  double thetaADeg = std::nan(""), thetaRDeg = std::nan("");
   bool ownWettability() const { return !std::isnan(thetaDeg) || !segments.empty(); }
+  bool ownHysteresis() const { return !std::isnan(thetaADeg); }
   double thetaAtDeg(double s, double fallbackDeg) const {
     for (const Segment& g : segments)
       if (s >= g.from && s < g.to) return g.thetaDeg;
