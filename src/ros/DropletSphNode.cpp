@@ -66,6 +66,7 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   checkpoints_.skipPast(0.0);
   if (!(publishRate_ > 0.0 && publishRate_ <= 1000.0))
     throw std::runtime_error("parameter ~publish_rate = " + std::to_string(publishRate_) + ": allowed range (0, 1000] Hz");
+  snapPeriodS_ = 1.0 / publishRate_;
   if (frameId_.empty()) throw std::runtime_error("parameter ~frame_id is empty: give a frame name");
   if (parentFrame_ == frameId_)
     throw std::runtime_error("parameter ~parent_frame = '" + parentFrame_ + "' is ~frame_id itself: give another frame, or \"\" for none");
@@ -132,9 +133,6 @@ void DropletSphNode::solverLoop() {
   auto lastSnap = clock::now(), rateStart = clock::now();
   long rateSteps = 0;
   double rateSim = 0.0, stepsPerS = 0.0, rtf = 0.0;
-  // A fresh state for each publication (the timer and this loop drift apart by at most one
-  // period); each snapshot measures the drop (Diagnostics) on this thread.
-  const auto snapEvery = std::chrono::duration<double>(1.0 / publishRate_);
   while (!quit_) {
     State state;
     std::string error;
@@ -243,7 +241,9 @@ void DropletSphNode::solverLoop() {
       stepsPerS = rateSteps / window, rtf = rateSim / window;
       rateSteps = 0, rateSim = 0.0, rateStart = now;
     }
-    if (now - lastSnap >= snapEvery || state == State::Finished) {
+    // A fresh state for each publication (the timer and this loop drift apart by at most one
+    // period); each snapshot measures the drop (Diagnostics) on this thread.
+    if (now - lastSnap >= std::chrono::duration<double>(snapPeriodS_.load()) || state == State::Finished) {
       lastSnap = now;
       {
         std::lock_guard<std::mutex> lock(snapMutex_);
@@ -252,7 +252,7 @@ void DropletSphNode::solverLoop() {
       }
       takeSnapshot(state, error);
       if (state == State::Finished && exitAtEnd_) {
-        std::this_thread::sleep_for(std::chrono::duration<double>(2.0 / publishRate_));  // let it publish
+        std::this_thread::sleep_for(std::chrono::duration<double>(2.0 * snapPeriodS_.load()));  // let it publish
         ROS_INFO("droplet_sph_node: finished at t = %g (exit_at_end)", solver_->time());
         ros::shutdown();
         return;
@@ -518,6 +518,7 @@ void DropletSphNode::onReconfigure(DropletSphConfig& config, uint32_t level) {
   }
   if (level & kRate) {
     publishRate_ = config.publish_rate;  // the server clamps it to the .cfg's [0.1, 1000]
+    snapPeriodS_ = 1.0 / publishRate_;
     timer_.setPeriod(ros::WallDuration(1.0 / publishRate_));
     inForce_.publish_rate = publishRate_;
   }

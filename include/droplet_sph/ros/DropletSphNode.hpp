@@ -81,6 +81,7 @@ private:
   bool mirrorSymmetry_ = true;
   std::string outputDir_;
   double publishRate_ = 10.0;
+  std::atomic<double> snapPeriodS_{0.1};  // 1 / publishRate_, for the solver thread (live with reconfigure)
   size_t maxCloudPoints_ = 250000;  // ~max_cloud_points: the cloud is decimated above it (0: never)
   double checkpointEvery_ = 0.0;  // sim time between checkpoints (0: none)
   Schedule checkpoints_;
