@@ -24,13 +24,15 @@ bash bench/study_sweep.sh "$BIN" "$OUT" "$JOBS" --scene "$SCENE" --name 'theta{w
 /usr/bin/python3 - "$OUT" "${ANGLES[@]}" <<'PY'
 import json, sys
 out, angles = sys.argv[1], sys.argv[2:]
-print("| theta_D | angle fit | error | height (exact) | error | wetted / D0 (exact) | error | radius (exact) | error | wall s |")
-print("|---|---|---|---|---|---|---|---|---|---|")
+print("| theta_D | angle fit | error | angle from the base | height (exact) | error | wetted / D0 (exact) | error | radius (exact) | error | wall s |")
+print("|---|---|---|---|---|---|---|---|---|---|---|")
 for a in angles:
     s = json.load(open(f"{out}/theta{a}/summary.json"))
     fit, h, he, d, de, r, re = (s[k] for k in ("contact_angle_fit_deg", "drop_height", "drop_height_exact", "spread_factor",
                                                "spread_factor_exact", "fit_radius", "fit_radius_exact"))
     rad = f"{r:.3f} (straight) | - " if re is None or re > 1e6 else f"{r:.4f} ({re:.4f}) | {100 * (r / re - 1):+.1f}% "
-    print(f"| {a} | {fit:.2f} | {fit - float(a):+.2f} | {h:.4f} ({he:.4f}) | {100 * (h / he - 1):+.1f}% | "
+    base = s.get("contact_angle_base_deg")
+    base = "-" if base is None else f"{base:.2f}"
+    print(f"| {a} | {fit:.2f} | {fit - float(a):+.2f} | {base} | {h:.4f} ({he:.4f}) | {100 * (h / he - 1):+.1f}% | "
           f"{d:.4f} ({de:.4f}) | {100 * (d / de - 1):+.1f}% | {rad}| {s['wall_time_s']:.0f} |")
 PY

@@ -327,18 +327,32 @@ void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history,
       corner |= scene.isWall(sx) && scene.isWall(sy) &&
                 std::abs(drop.center.x() - scene.sideCoordinate(sx)) < 0.5 * scene.dx &&
                 std::abs(drop.center.y() - scene.sideCoordinate(sy)) < 0.5 * scene.dx;
-  // A cap standing on a circular solid: the exact drop on a cylinder.
   // A cap on a circular solid or in a solid's wedge: the exact drop there.
   const bool capped = drop.shape == Body::Shape::Cap && drop.solid >= 0;
-  const Cap cap = capped && drop.capOn == Body::CapOn::Circle ? exactCylinderCap(area, scene.solids[drop.solid].surface.radius(), theta)
-                  : capped && drop.capOn == Body::CapOn::Wedge ? exactWedgeCap(area, 2 * drop.wedgeHalf, theta)
-                  : corner                                     ? exactCornerCap(area, theta)
-                                                               : exactCap(area, theta);
+  auto exactAt = [&](double t) {
+    return capped && drop.capOn == Body::CapOn::Circle ? exactCylinderCap(area, scene.solids[drop.solid].surface.radius(), t)
+           : capped && drop.capOn == Body::CapOn::Wedge ? exactWedgeCap(area, 2 * drop.wedgeHalf, t)
+           : corner                                     ? exactCornerCap(area, t)
+                                                        : exactCap(area, t);
+  };
+  const Cap cap = exactAt(theta);
   const double deg = 180.0 / kPi;
+  const double spread = meanFrom(history, from, [](const Diagnostics& d) { return d.spreadFactor; });
+  // The angle the measured base means: the exact shape of this area whose wetted length is the
+  // one measured (it shrinks as theta grows; bisection), a check on the circle fit that needs
+  // no curvature (a straight surface in a wedge has none to fit).
+  double lo = corner ? 0.25 * kPi + 1e-3 : 1e-3, hi = kPi - 1e-3;  // the corner's drop needs theta > 45 degrees
+  auto wetted = [&](double t) { return exactAt(t).wetted / (2 * drop.radius); };
+  double baseAngle = std::numeric_limits<double>::quiet_NaN();
+  if (std::isfinite(spread) && std::isfinite(wetted(hi)) && spread <= wetted(lo) && spread >= wetted(hi)) {
+    for (int k = 0; k < 100; ++k) (wetted(0.5 * (lo + hi)) > spread ? lo : hi) = 0.5 * (lo + hi);
+    baseAngle = 0.5 * (lo + hi) * deg;
+  }
   m.push_back({"contact_angle_fit_deg", meanFrom(history, from, [](const Diagnostics& d) { return d.contactAngleFitDeg; })});
+  m.push_back({"contact_angle_base_deg", baseAngle});
   m.push_back({"contact_angle_local_deg", meanFrom(history, from, [](const Diagnostics& d) { return d.contactAngleLocalDeg; })});
   m.push_back({"contact_angle_fit_deg_exact", theta * deg});
-  m.push_back({"spread_factor", meanFrom(history, from, [](const Diagnostics& d) { return d.spreadFactor; })});
+  m.push_back({"spread_factor", spread});
   m.push_back({"spread_factor_exact", cap.wetted / (2 * drop.radius)});
   m.push_back({"drop_height", meanFrom(history, from, [](const Diagnostics& d) { return d.dropHeight; })});
   m.push_back({"drop_height_exact", cap.height});
