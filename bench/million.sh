@@ -35,13 +35,7 @@ print("cli: %d particles (fluid %d), %d steps, peak RSS %.0f MiB = %.0f bytes pe
       % (n, s["particles"], s["steps"], s["peak_rss_mib"], s["peak_rss_mib"] * 2**20 / n, step,
          s["particles"] / step / 1e6, s["wall_time_s"]))
 PY
-source scripts/ros_env.sh
-roscore -p "$PORT" > "$OUT/roscore.log" 2>&1 &
-MASTER=$!
-trap 'kill $NODE $MASTER 2>/dev/null; wait 2>/dev/null' EXIT
-sleep 3
-devel/lib/droplet_sph/droplet_sph_node _scene:="$PWD/$OUT/scene.yaml" > "$OUT/node.log" 2>&1 &
-NODE=$!
+source bench/node_under_master.sh "$PWD/$OUT/scene.yaml"
 sleep "$NODE_S"
 cloud=$(timeout 60 rostopic echo -n 1 --noarr /droplet_sph_node/particles 2>/dev/null | sed -n 's/^width: //p' | head -1)
 steps=$(timeout 30 rostopic echo -n 1 /droplet_sph_node/status 2>/dev/null | sed -n 's/^step: //p' | head -1)

@@ -9,13 +9,7 @@ cd "$(dirname "$0")/.."
 MINUTES=${1:-30}
 OUT=bench/out/node_memory
 rm -rf "$OUT" && mkdir -p "$OUT"
-source scripts/ros_env.sh
-roscore -p "$PORT" > "$OUT/roscore.log" 2>&1 &
-MASTER=$!
-trap 'kill $NODE $MASTER 2>/dev/null; wait 2>/dev/null' EXIT
-sleep 3
-devel/lib/droplet_sph/droplet_sph_node _scene:="$PWD/config/scenes/default.yaml" > "$OUT/node.log" 2>&1 &
-NODE=$!
+source bench/node_under_master.sh "$PWD/config/scenes/default.yaml"
 sleep 5
 echo "minute,rss_kib,runs" > "$OUT/rss.csv"
 runs=1

@@ -185,9 +185,10 @@ Cap exactCap(double area, double theta) {
 
 Cap exactWedgeCap(double area, double phi, double theta) {
   const double a = 0.5 * phi, psi = theta + a - 0.5 * kPi;
+  const bool straight = std::abs(psi) < 1e-6;
   // The segment's area over the half-chord squared, (psi - sin psi cos psi) / sin^2 psi: odd in
   // psi, 2 psi / 3 near 0.
-  const double seg = std::abs(psi) < 1e-6 ? 2 * psi / 3 : (psi - std::sin(psi) * std::cos(psi)) / std::pow(std::sin(psi), 2);
+  const double seg = straight ? 2 * psi / 3 : (psi - std::sin(psi) * std::cos(psi)) / std::pow(std::sin(psi), 2);
   const double unit = std::sin(a) * std::cos(a) + std::pow(std::sin(a), 2) * seg;
   if (!(unit > 0) || !(phi > 0 && phi < kPi)) {
     const double nan = std::numeric_limits<double>::quiet_NaN();
@@ -198,7 +199,7 @@ Cap exactWedgeCap(double area, double phi, double theta) {
   // with the signed radius R = half / sin psi and the centre c = L cos a - R cos psi; a point
   // (x, y) lies y sin a - |x| cos a from the nearer face.
   double height = 0.0;
-  if (std::abs(psi) >= 1e-6) {
+  if (!straight) {
     const double R = half / std::sin(psi), c = L * std::cos(a) - R * std::cos(psi);
     for (int k = 0; k <= 4000; ++k) {
       const double u = psi * (2.0 * k / 4000 - 1.0);
@@ -207,8 +208,8 @@ Cap exactWedgeCap(double area, double phi, double theta) {
   } else {
     height = L * std::cos(a) * std::sin(a);  // the chord's middle
   }
-  const double radius = std::abs(psi) < 1e-6 ? HUGE_VAL : half / std::abs(std::sin(psi));
-  return {radius, 2 * L, height, psi > 1e-6 ? 1.0 : psi < -1e-6 ? -1.0 : 0.0};
+  const double radius = straight ? HUGE_VAL : half / std::abs(std::sin(psi));
+  return {radius, 2 * L, height, straight ? 0.0 : psi > 0 ? 1.0 : -1.0};
 }
 
 Cap exactCornerCap(double area, double theta) {

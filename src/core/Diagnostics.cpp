@@ -124,16 +124,17 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
     // Which side of the circle the liquid is on: the colour gradients of the liquid's surface
     // particles above the band point away from the centre for a drop, toward it for a concave
     // meniscus (a wedge below 90 - phi / 2), whose angle inside the liquid is the supplement.
-    double outward = 0.0;
+    std::vector<size_t> surface;  // the liquid's surface particles above the band
     for (size_t i = 0; i < ps.nFluid; ++i)
-      if (ps.phase[i] == kLiquid && ps.hasPi[i] && w.height(ps.r[i]) >= band) outward += ps.gradC[i].dot(ps.r[i] - c);
+      if (ps.phase[i] == kLiquid && ps.hasPi[i] && w.height(ps.r[i]) >= band) surface.push_back(i);
+    double outward = 0.0;
+    for (size_t i : surface) outward += ps.gradC[i].dot(ps.r[i] - c);
     const double side = outward < 0 ? -1.0 : 1.0;
     d.liquidOutsideFit = side < 0;
     d.contactAngleFitDeg = std::acos(std::clamp(side * cosine, -1.0, 1.0)) * kDeg;
     // Normal deviation: computed liquid normals vs the fitted circle's, above the band.
     double worst = 0.0;
-    for (size_t i = 0; i < ps.nFluid; ++i) {
-      if (ps.phase[i] != kLiquid || !ps.hasPi[i] || w.height(ps.r[i]) < band) continue;
+    for (size_t i : surface) {
       const double g = ps.gradC[i].norm();
       if (g == 0.0) continue;
       const Vec2 exact = side * (ps.r[i] - c).normalized();

@@ -70,7 +70,7 @@ struct Body {
         const Vec2 q = p - center;
         const double along = wallNormal.dot(q), across = std::abs(wallNormal.x() * q.y() - wallNormal.y() * q.x());
         if (!(across < along * std::tan(wedgeHalf))) return false;  // outside the wedge
-        return capBulge > 0 ? along < wedgeChord || inDisc : along < wedgeChord && !(capBulge < 0 && inDisc);
+        return capBulge > 0 ? along < wedgeChord || inDisc : along < wedgeChord && !inDisc;  // straight: no disc
       }
       case Shape::Box: break;
     }
