@@ -39,6 +39,7 @@ void writeCheckpoint(const Solver& solver, const std::string& path) {
   d.doubles.push_back({"/fluid/ax", component(s.a, 0)});
   d.doubles.push_back({"/fluid/ay", component(s.a, 1)});
   d.doubles.push_back({"/fluid/m", s.m});
+  d.doubles.push_back({"/fluid/sigma", s.sigma});
   d.ints.push_back({"/fluid/phase", s.phase});
   d.ints.push_back({"/fluid/colour", s.colour});
   d.ints.push_back({"/fluid/id", s.id});
@@ -71,6 +72,7 @@ Checkpoint readCheckpoint(const std::string& path) {
   s.v = vectors(h5ReadDoubles(path, "/fluid/vx"), h5ReadDoubles(path, "/fluid/vy"), "velocity");
   s.a = vectors(h5ReadDoubles(path, "/fluid/ax"), h5ReadDoubles(path, "/fluid/ay"), "acceleration");
   s.m = h5ReadDoubles(path, "/fluid/m");
+  if (c.scene.freeSurface) s.sigma = h5ReadDoubles(path, "/fluid/sigma");  // two phases sum it afresh
   s.phase = h5ReadInts(path, "/fluid/phase");
   s.colour = h5ReadInts(path, "/fluid/colour");
   s.id = h5ReadInts(path, "/fluid/id");

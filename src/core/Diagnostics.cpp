@@ -46,7 +46,7 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   const ParticleSet& ps = solver.particles();
   const Body* drop = scene.drop();
   const std::vector<Wall> walls = sceneWalls(scene);
-  if (!drop || walls.empty() || !scene.phases[kGas].present) return;
+  if (!drop || walls.empty() || !(scene.phases[kGas].present || scene.freeSurface)) return;
   const double dx = scene.dx, band = 1.5 * solver.kernel().support();
 
   // The wetted wall: most liquid in the first fluid layer.
@@ -67,11 +67,17 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   const double sHi = w.side < 0 ? HUGE_VAL : alongX ? scene.xmax : scene.ymax;
 
   // Interface points: midpoints of nearest liquid-gas neighbour pairs (the C = 0.5 crossing),
+  // at a free surface dx / 2 out along the normal from each particle of the outermost layer;
   // mirrored across symmetry planes so a half drop gives its whole arc.
   const PairList& pl = solver.pairs();
   std::vector<Vec2> pts;
   for (size_t i = 0; i < ps.nFluid; ++i) {
     if (ps.phase[i] != kLiquid) continue;
+    if (scene.freeSurface) {
+      const double g = ps.gradC[i].norm();
+      if (solver.supportFill()[i] < kOuterLayerFill && g > 0.0) pts.push_back(ps.r[i] + 0.5 * dx / g * ps.gradC[i]);
+      continue;
+    }
     for (uint32_t k = pl.start[i]; k < pl.start[i + 1]; ++k) {
       const int32_t j = pl.j[k];
       const Vec2 rij = ps.r[i] - ps.r[j];
@@ -218,7 +224,7 @@ Diagnostics measure(const Solver& solver) {
   }
   // Liquid particles cut off from the liquid: no liquid neighbour (ghost images count)
   // within 2 dx, so surrounded by gas or wall.
-  if (scene.phases[kGas].present) {
+  if (scene.phases[kGas].present || scene.freeSurface) {
     const PairList& pl = solver.pairs();
     const double r2 = 4.0 * scene.dx * scene.dx;
     for (size_t i = 0; i < ps.nFluid; ++i) {
@@ -279,6 +285,7 @@ Diagnostics measure(const Solver& solver) {
   }
   if (mass > 0) d.liquidCentreOfMass = com / mass, d.deformation = quadrupole / mass;
   if (extent > 0) d.semiAxisX = extent;
+  if (scene.freeSurface) nOut = 1;  // the outside is at p = 0
   if (nIn > 0 && nOut > 0) d.pressureJump = pIn / nIn - pOut / nOut;
   return d;
 }

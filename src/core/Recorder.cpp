@@ -47,7 +47,7 @@ Recorder::Recorder(const std::string& outDir, const Scene& scene)
       writeFrames_(scene.writeFrames),
       hasDrop_(scene.drop() != nullptr),
       surfaceTension_(scene.surfaceTension.on),
-      contactDiagnostics_(scene.drop() && !sceneWalls(scene).empty() && scene.phases[kGas].present),
+      contactDiagnostics_(scene.drop() && !sceneWalls(scene).empty() && (scene.phases[kGas].present || scene.freeSurface)),
       start_(std::chrono::steady_clock::now()) {
   std::error_code ec;
   std::filesystem::create_directories(outDir, ec);

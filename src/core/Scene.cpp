@@ -1,5 +1,7 @@
 #include "droplet_sph/core/Scene.hpp"
 
+#include <algorithm>
+
 #include "droplet_sph/core/Analysis.hpp"
 
 #include <yaml-cpp/yaml.h>
@@ -514,6 +516,9 @@ Scene buildScene(const YAML::Node& root) {
                  num(support));
     }
   }
+  // gas: none - a free-surface liquid (method.md 8): the gas's region is empty, and phases.gas,
+  // if given, is not used, so that `--set gas=none` turns any two-phase scene into one.
+  s.freeSurface = top.text("gas", std::string("particles"), {"particles", "none"}) == "none";
   {
     MapReader ph(top.child("phases"), "phases");
     for (int phase : {kLiquid, kGas}) {
@@ -524,6 +529,14 @@ Scene buildScene(const YAML::Node& root) {
     ph.rejectUnknown();
     if (!s.phases[kLiquid].present && !s.phases[kGas].present)
       fail("phases", top.child("phases"), "define at least one of liquid, gas");
+    if (s.freeSurface) {
+      if (!s.phases[kLiquid].present) fail("gas", top.child("gas"), "none needs phases.liquid (a free-surface liquid)");
+      s.phases[kGas] = PhaseProps{};
+      s.phases[kGas].rho0 = 0.0, s.phases[kGas].present = false;
+      // The outside is at p = 0: a background pressure would push the surface particles out.
+      s.liquidBackgroundDropped = s.phases[kLiquid].background;
+      s.phases[kLiquid].background = 0.0;
+    }
   }
   auto definedPhase = [&](MapReader& r, const std::string& k, std::optional<std::string> def,
                           bool allowNone) {
@@ -531,6 +544,7 @@ Scene buildScene(const YAML::Node& root) {
     if (allowNone) allowed.push_back("none");
     const std::string name = r.text(k, def, allowed);
     if (name == "none") return -1;
+    if (name == "gas" && s.freeSurface) return -1;  // the gas's region is left empty
     const int phase = phaseFromName(name);
     if (!s.phases[phase].present) fail(r.key(k), r.child(k), "phase is not defined under phases");
     return phase;
@@ -579,6 +593,9 @@ Scene buildScene(const YAML::Node& root) {
     }
   }
   if (s.fillPhase < 0 && s.bodies.empty()) fail("bodies", top.child("bodies"), "no fluid: give bodies or a fill phase");
+  if (s.freeSurface && s.fillPhase != kLiquid &&
+      std::none_of(s.bodies.begin(), s.bodies.end(), [](const Body& b) { return b.phase == kLiquid; }))
+    fail("gas", top.child("gas"), "none leaves no fluid: give a liquid body or fill: liquid");
   // A fluid body may not reach into a solid (the fill may: the solid takes its place). Tested
   // on the lattice the solver fills, with dx / 2 of slack for a cap standing on a face.
   const int nx = static_cast<int>(std::lround(s.width() / s.dx)), ny = static_cast<int>(std::lround(s.height() / s.dx));
@@ -601,8 +618,8 @@ Scene buildScene(const YAML::Node& root) {
     s.surfaceTension.on = true;
     s.surfaceTension.alpha = st.number("alpha", std::nullopt, 0, kInf, true);
     st.rejectUnknown();
-    if (!s.phases[kLiquid].present || !s.phases[kGas].present)
-      fail("surface_tension", top.child("surface_tension"), "needs both phases, liquid and gas");
+    if (!s.phases[kLiquid].present || (!s.phases[kGas].present && !s.freeSurface))
+      fail("surface_tension", top.child("surface_tension"), "needs both phases, liquid and gas (or gas: none)");
   }
   if (top.has("wetting")) {
     MapReader w(top.child("wetting"), "wetting");
@@ -614,6 +631,8 @@ Scene buildScene(const YAML::Node& root) {
     if (wp.model != WettingProps::Model::None && !s.surfaceTension.on)
       fail(w.key("model"), w.child("model"), "a wetting model needs the surface_tension section");
     // Both models' keys may stand in one file; `model` picks which apply.
+    if (wp.model == WettingProps::Model::ThreePhase && s.freeSurface)
+      fail(w.key("model"), w.child("model"), "three_phase needs the gas (alpha_sg); with gas: none use corrected");
     const bool three = wp.model == WettingProps::Model::ThreePhase;
     const bool corrected = wp.model == WettingProps::Model::Corrected;
     wp.alphaSL = w.number("alpha_sl", three ? std::nullopt : std::optional<double>(0.0), 0, kInf);
@@ -755,7 +774,10 @@ Scene loadSceneFile(const std::string& path, const Overrides& overrides) {
 }
 
 std::string backgroundNote(const Scene& scene) {
-  if (!scene.surfaceTension.on) return "";
+  if (scene.freeSurface && scene.liquidBackgroundDropped > 0.0)
+    return "gas: none: phases.liquid.background = " + num(scene.liquidBackgroundDropped) +
+           " is not used (a free surface is at p = 0)";
+  if (!scene.surfaceTension.on || scene.freeSurface) return "";
   const double scale = scene.surfaceTension.alpha / scene.h();
   for (int ph : {kLiquid, kGas}) {
     const PhaseProps& p = scene.phases[ph];

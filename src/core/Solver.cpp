@@ -137,6 +137,7 @@ void Solver::fillLattice() {
     ps_.phase[i] = phase[i];
     ps_.colour[i] = phase[i];
     ps_.m[i] = s.phases[phase[i]].rho0 / sigma0_;
+    ps_.sigma[i] = sigma0_;  // the lattice's: a free surface's continuity starts from it
     ps_.id[i] = static_cast<int32_t>(i);
   }
   for (size_t k = 0; k < ps_.nWall; ++k) {
@@ -196,6 +197,7 @@ SolverState Solver::state() const {
   s.v.assign(ps_.v.begin(), ps_.v.begin() + n);
   s.a.assign(ps_.a.begin(), ps_.a.begin() + n);
   s.m.assign(ps_.m.begin(), ps_.m.begin() + n);
+  s.sigma.assign(ps_.sigma.begin(), ps_.sigma.begin() + n);
   s.phase.assign(ps_.phase.begin(), ps_.phase.begin() + n);
   s.colour.assign(ps_.colour.begin(), ps_.colour.begin() + n);
   s.id.assign(ps_.id.begin(), ps_.id.begin() + n);
@@ -212,6 +214,12 @@ void Solver::restore(const SolverState& s) {
   std::copy(s.r.begin(), s.r.end(), ps_.r.begin());
   std::copy(s.v.begin(), s.v.end(), ps_.v.begin());
   std::copy(s.m.begin(), s.m.end(), ps_.m.begin());
+  if (scene_.freeSurface) {  // the continuity's state; a two-phase solver sums it afresh
+    if (s.sigma.size() != n)
+      throw std::invalid_argument("restore: a free-surface state needs " + std::to_string(n) +
+                                  " number densities, it has " + std::to_string(s.sigma.size()));
+    std::copy(s.sigma.begin(), s.sigma.end(), ps_.sigma.begin());
+  }
   std::copy(s.phase.begin(), s.phase.end(), ps_.phase.begin());
   std::copy(s.colour.begin(), s.colour.end(), ps_.colour.begin());
   std::copy(s.id.begin(), s.id.end(), ps_.id.begin());
@@ -251,6 +259,7 @@ void Solver::step() {
   Lap lap;
   const double dt = dt_;
   kick(0.5 * dt);
+  if (scene_.freeSurface) advanceNumberDensity(dt);
   drift(dt);
   time_ += dt;  // the positions are now those of the new time
   applyDomainMaps();
@@ -314,6 +323,25 @@ void Solver::evaluateForces() {
 void Solver::kick(double halfDt) {
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < ps_.nFluid; ++i) ps_.v[i] += halfDt * ps_.a[i];
+}
+
+// A free surface's number density by the continuity equation in the number-density form
+// (method.md 8; the summation's would fall short wherever the support is cut by the surface):
+//   d sigma_i / dt = sum_j (v_i - v_j) . grad_i W_ij = sum_j F_ij/r_ij (v_i - v_j) . (r_i - r_j),
+// over the pairs at the step's start, with the half-step velocities (the walls at rest).
+void Solver::advanceNumberDensity(double dt) {
+  updateGhosts();  // the images' half-step velocities
+  const size_t nF = ps_.nFluid;
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < nF; ++i) {
+    double rate = 0.0;
+    for (uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
+      const int32_t j = pairs_.j[k];
+      const Vec2 vj = ps_.phase[j] == kSolid ? Vec2(Vec2::Zero()) : ps_.v[j];
+      rate += pairs_.Fr[k] * (ps_.v[i] - vj).dot(ps_.r[i] - ps_.r[j]);
+    }
+    ps_.sigma[i] += dt * rate;
+  }
 }
 
 void Solver::drift(double dt) {
@@ -401,6 +429,7 @@ void Solver::sortFluidByCell() {
   permute(ps_.v);
   permute(ps_.a);
   permute(ps_.m);
+  permute(ps_.sigma);
   permute(ps_.phase);
   permute(ps_.colour);
   permute(ps_.id);
@@ -476,7 +505,7 @@ void Solver::findNeighbours() {
   const ParticleSet& ps = ps_;
   // Fluid rows see everything; wall rows see only fluid (and fluid ghosts), unless walls
   // carry a stress from their temporary colour, which needs their wall neighbours too.
-  const bool wallPairs = scene_.wetting.model == WettingProps::Model::Corrected &&
+  const bool wallPairs = !scene_.freeSurface && scene_.wetting.model == WettingProps::Model::Corrected &&
                          scene_.wetting.wallStress == WettingProps::WallStress::Colour;
   pairBuilder_.build(ps_.r, nF + ps_.nWall, grid_, kernel_, kernel_.support() + skin_,
                      [&](size_t i, int32_t j) { return i < nF || wallPairs || !ps.isWall(j); }, pairs_);
@@ -486,14 +515,19 @@ void Solver::findNeighbours() {
 
 // Hu & Adams number density (the summation form of the continuity equation, eq. 5):
 // sigma_i = sum_j W_ij over all neighbours of any phase, walls included; rho_i = m_i sigma_i.
+// At a free surface sigma comes from the continuity equation (advanceNumberDensity) and the
+// sum measures how full each particle's support is: fill_i = sum_j W_ij / sigma0.
 void Solver::computeNumberDensity() {
   const double w0 = kernel_.W(0.0);
+  const bool freeSurface = scene_.freeSurface;
+  if (freeSurface) fill_.resize(ps_.nFluid);
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < ps_.nFluid; ++i) {
     double sum = w0;
     for (uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) sum += pairs_.W[k];
-    ps_.sigma[i] = sum;
-    ps_.rho[i] = ps_.m[i] * sum;
+    if (freeSurface) fill_[i] = sum / sigma0_;
+    else ps_.sigma[i] = sum;
+    ps_.rho[i] = ps_.m[i] * ps_.sigma[i];
   }
 }
 
@@ -524,12 +558,20 @@ void Solver::computeSurfaceTension() {
   const bool corrected = wp.model == WettingProps::Model::Corrected;
   // Walls carry their own tensor in the three-phase model (Pi^sl + Pi^sg) and, as an
   // option, from their temporary colour in the corrected one; otherwise Pi_wall = 0.
+  // At a free surface the walls carry none (their colours only say where the outside is).
   const bool wallRows = wp.model == WettingProps::Model::ThreePhase ||
                         (corrected && wp.wallStress == WettingProps::WallStress::Colour);
+  const size_t base = ps_.ghostBegin();
+  if (scene_.freeSurface) {
+    freeSurfaceNormals(pairs_, kernel_.h(), ps_.nFluid, fill_, kFreeSurfaceFillCut, ps_);
+    if (corrected) wetting_.correctNormals(ps_);
+    for (size_t g = 0; g < ps_.nGhost; ++g) ps_.gradC[base + g] = ps_.ghosts[g].velocity(ps_.gradC[ps_.ghosts[g].source]);
+    interfaceParticles_ = freeSurfaceForces(pairs_, scene_.surfaceTension.alpha, scene_.dx, ps_.nFluid, ps_, surfaceForce_);
+    return;
+  }
   const size_t rows = ps_.nFluid + (wallRows ? ps_.nWall : 0);
   interfaceParticles_ = computeSurfaceStress(pairs_, alpha_, kernel_.h(), rows, ps_);
   if (corrected) wetting_.correctNormals(ps_);
-  const size_t base = ps_.ghostBegin();
 #pragma omp parallel for schedule(static)
   for (size_t g = 0; g < ps_.nGhost; ++g) {
     const GhostMap& map = ps_.ghosts[g];
@@ -616,6 +658,8 @@ void Solver::computeAccelerations() {
   const uint8_t* __restrict noSlip = ps_.noSlip.data();
   const uint8_t* __restrict hasPi = ps_.hasPi.data();
   const Sym2* __restrict Pi = ps_.Pi.data();
+  // A free surface's CSF force (freeSurfaceForces); the stress pairs are then all zero.
+  const Vec2* __restrict csf = scene_.freeSurface && surfaceTension ? surfaceForce_.data() : nullptr;
 // Dynamic: interface rows cost more, and they sit together in the cell-sorted order.
 #pragma omp parallel for schedule(dynamic, 128)
   for (size_t i = 0; i < ps_.nFluid; ++i) {
@@ -642,6 +686,7 @@ void Solver::computeAccelerations() {
       if (phase[j] == kSolid && !noSlip[j]) continue;  // free-slip wall: no viscous part
       force += etaI[phase[j]] * (invS2i + invS2[j]) * Fr * (vi - v[j]);
     }
+    if (csf) force += csf[i];
     ps_.a[i] = force / ps_.m[i] + g;
     if (wallTan) wallTan[i] = stWallTan;
   }
@@ -671,7 +716,8 @@ double Solver::chooseTimeStep() {
   }
   if (scene_.surfaceTension.on) {
     double rhoMin = std::numeric_limits<double>::infinity();
-    for (int ph : {kLiquid, kGas}) rhoMin = std::min(rhoMin, scene_.phases[ph].rho0);
+    for (int ph : {kLiquid, kGas})
+      if (scene_.phases[ph].present) rhoMin = std::min(rhoMin, scene_.phases[ph].rho0);
     const double capillary = 0.25 * std::sqrt(rhoMin * h * h * h / (2 * kPi * scene_.surfaceTension.alpha));
     if (capillary < limit) {
       limit = capillary;

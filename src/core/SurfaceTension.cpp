@@ -1,6 +1,52 @@
 #include "droplet_sph/core/SurfaceTension.hpp"
 
+#include <algorithm>
+
 namespace droplet_sph {
+
+void freeSurfaceNormals(const PairList& pairs, double h, size_t nRows, const std::vector<double>& fill,
+                        double fillCut, ParticleSet& ps) {
+  const double tiny = 1e-6 / h;
+#pragma omp parallel for schedule(dynamic, 128)
+  for (size_t i = 0; i < nRows; ++i) {
+    Vec2 g = Vec2::Zero();
+    if (ps.colour[i] == kLiquid && fill[i] < fillCut) {
+      for (uint32_t n = pairs.start[i]; n < pairs.start[i + 1]; ++n) {
+        const int32_t j = pairs.j[n];
+        if (ps.colour[j] == kGas) continue;  // a wall of the gas's colour (eq. 13) is outside
+        g -= pairs.Fr[n] / (ps.sigma[j] * ps.sigma[j]) * (ps.r[i] - ps.r[j]);
+      }
+      g *= ps.sigma[i];
+    }
+    ps.gradC[i] = g.norm() >= tiny ? g : Vec2(Vec2::Zero());
+  }
+}
+
+size_t freeSurfaceForces(const PairList& pairs, double alpha, double dx, size_t nRows, const ParticleSet& ps,
+                         std::vector<Vec2>& force) {
+  force.assign(nRows, Vec2::Zero());
+  size_t count = 0;
+#pragma omp parallel for schedule(dynamic, 128) reduction(+ : count)
+  for (size_t i = 0; i < nRows; ++i) {
+    const Vec2 gi = ps.gradC[i];
+    if (gi.x() == 0.0 && gi.y() == 0.0) continue;
+    ++count;
+    const Vec2 ni = gi.normalized(), ti(-ni.y(), ni.x());
+    double num = 0.0, den = 0.0;
+    for (uint32_t n = pairs.start[i]; n < pairs.start[i + 1]; ++n) {
+      const int32_t j = pairs.j[n];
+      const Vec2 gj = ps.gradC[j];
+      if (ps.phase[j] != kLiquid || (gj.x() == 0.0 && gj.y() == 0.0)) continue;
+      const double w = -pairs.Fr[n] / ps.sigma[j];  // V_j |dW/dr| / r >= 0
+      const double along = (ps.r[j] - ps.r[i]).dot(ti);
+      num += w * (gj.normalized() - ni).dot(ti) * along;
+      den += w * along * along;
+    }
+    const double kappa = den > 0.0 ? std::clamp(num / den, -1.0 / dx, 1.0 / dx) : 0.0;
+    force[i] = -2.0 * alpha * kappa * gi / ps.sigma[i];
+  }
+  return count;
+}
 
 size_t computeSurfaceStress(const PairList& pairs, const PairCoefficients& alpha, double h,
                             size_t nRows, ParticleSet& ps) {

@@ -63,11 +63,36 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
     for (size_t i = ps.ghostBegin(); i < ps.size(); ++i)
       if (nearDomain(ps.r[i])) consider(i);
     if (layer.empty()) continue;
-    std::sort(layer.begin(), layer.end(), [](const Entry& a, const Entry& b) { return a.s < b.s; });
+    auto bySite = [](const Entry& a, const Entry& b) { return a.s < b.s; };
+    std::sort(layer.begin(), layer.end(), bySite);
+    const double gap = 2.0 * dx;
+    // A free surface (gas: none) has no gas particles to meet: a run of liquid that ends with
+    // no neighbour within the gap meets the outside one dx on, at an empty site of the layer
+    // (not one behind a wall: a run along the floor ends at the side wall, not at a line).
+    if (scene.freeSurface) {
+      const size_t m = layer.size();
+      const double length = w.surface.isHalfPlane() ? 0.0 : w.surface.length();
+      auto empty = [&](double s) {
+        const SurfacePoint q = w.closest(w.at(s));
+        const Vec2 site = q.point + 0.5 * dx * q.normal;
+        return std::none_of(walls.begin(), walls.end(), [&](const Wall& o) { return o.height(site) < 0.0; });
+      };
+      for (size_t i = 0; i < m; ++i) {
+        if (layer[i].phase != kLiquid) continue;
+        const bool first = i == 0, last = i + 1 == m;
+        const double before = first ? (length > 0 ? layer[i].s - (layer[m - 1].s - length) : HUGE_VAL) : layer[i].s - layer[i - 1].s;
+        const double after = last ? (length > 0 ? layer[0].s + length - layer[i].s : HUGE_VAL) : layer[i + 1].s - layer[i].s;
+        for (const double sv : {before > gap ? layer[i].s - dx : NAN, after > gap ? layer[i].s + dx : NAN}) {
+          if (std::isnan(sv)) continue;
+          const double wrapped = length > 0 ? sv - length * std::floor(sv / length) : sv;
+          if (empty(wrapped)) layer.push_back({wrapped, kGas});
+        }
+      }
+      std::sort(layer.begin(), layer.end(), bySite);
+    }
     // A closed surface: the layer goes on across s = 0 (its first entry again, one length on).
     const size_t n = layer.size();
     if (!w.surface.isHalfPlane()) layer.push_back({layer[0].s + w.surface.length(), layer[0].phase});
-    const double gap = 2.0 * dx;
     // A single particle of the other phase between two of one phase is noise.
     for (size_t i = 1; i + 1 < layer.size(); ++i)
       if (layer[i - 1].phase == layer[i + 1].phase && layer[i].phase != layer[i - 1].phase &&
@@ -402,7 +427,9 @@ void Wetting::correctNormals(ParticleSet& ps) {
     const int32_t l = zoneLine_[i];
     if (l < 0) continue;
     const Vec2 n = lines_[l].normal(lineTheta_[l]);
-    ps.Pi[i] = surfaceStress(alpha * scale[l], ps.gradC[i].norm(), ps.phase[i] == kLiquid ? n : Vec2(-n));
+    // A free surface's liquid carries the whole band (computeFreeSurfaceStress): 2 alpha.
+    const double a = (scene_.freeSurface ? 2.0 : 1.0) * alpha * scale[l];
+    ps.Pi[i] = surfaceStress(a, ps.gradC[i].norm(), ps.phase[i] == kLiquid ? n : Vec2(-n));
     ps.hasPi[i] = 1;
   }
 }

@@ -205,6 +205,11 @@ struct Scene {
   std::array<BoundaryType, 4> boundary{BoundaryType::NoSlip, BoundaryType::NoSlip,
                                        BoundaryType::NoSlip, BoundaryType::NoSlip};
   std::array<PhaseProps, 2> phases;  // [kLiquid], [kGas]
+  // gas: none (method.md 8): a free-surface liquid, no gas particles; the gas's region (fill,
+  // gas bodies) is left empty and phases[kGas] is not present. The liquid's background
+  // pressure is set to 0 (the value given is kept here for the run's note).
+  bool freeSurface = false;
+  double liquidBackgroundDropped = 0.0;
   int fillPhase = -1;                // -1: no fill
   std::vector<Body> bodies;
   Vec2 gravity = Vec2::Zero();

@@ -43,9 +43,17 @@ struct SolverState {
   bool velocityFieldApplied = false;
   std::vector<Vec2> r, v, a;
   std::vector<double> m;
+  std::vector<double> sigma;  // number densities: a free surface's continuity state
   std::vector<int32_t> phase, colour, id;
   WettingState wetting;
 };
+
+// gas: none - a liquid particle whose support is less full than this carries the free-surface
+// stress (computeFreeSurfaceStress): the outermost three layers of a flat surface (method.md 8).
+constexpr double kFreeSurfaceFillCut = 0.97;
+// ... and one whose support is less full than this lies in its outermost layer (the
+// diagnostics' interface points: dx / 2 out along its normal).
+constexpr double kOuterLayerFill = 0.75;
 
 class Solver {
 public:
@@ -76,6 +84,9 @@ public:
   DtLimit dtLimit() const { return dtLimit_; }
   // Number density of the full initial lattice, sum_j W(r_ij) (walls use it).
   double latticeNumberDensity() const { return sigma0_; }
+  // gas: none - how full each fluid particle's kernel support is, sum_j W_ij / sigma0 (1 inside
+  // the liquid, about 0.6 in its outermost layer); empty for two phases.
+  const std::vector<double>& supportFill() const { return fill_; }
   // Fluid particles that lie beyond a wall surface (should stay 0).
   size_t wallPenetrations() const;
   // How far the deepest of them is past the surface, in dx (0 if none). The wall's first
@@ -111,6 +122,7 @@ private:
   void fillLattice();
   // -- one step, in order
   void kick(double halfDt);
+  void advanceNumberDensity(double dt);  // gas: none - the continuity equation (method.md 8)
   void drift(double dt);
   void applyDomainMaps();      // periodic wrap, reflection at symmetry planes
   void checkState() const;     // NaN / Inf / outside the domain -> BlowUpError
@@ -143,6 +155,8 @@ private:
   bool rebuildPairs_ = true;         // before the next force evaluation
   long pairListBuilds_ = 0;
   std::vector<Vec2> rAtBuild_;       // fluid positions at the last pair-list build
+  std::vector<double> fill_;           // gas: none - per fluid particle sum_j W_ij / sigma0
+  std::vector<Vec2> surfaceForce_;     // gas: none - per fluid particle, the CSF force
   std::vector<double> invS2_, pTerm_;  // per particle 1/sigma^2, p/sigma^2 (force pass scratch)
   // Per wall particle (index - nFluid): the tangent of the wall side it lies deepest behind.
   std::vector<Vec2> wallTangent_;

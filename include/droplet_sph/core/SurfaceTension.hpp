@@ -2,6 +2,7 @@
 #pragma once
 #include <array>
 #include <cstddef>
+#include <vector>
 
 #include "droplet_sph/core/CellGrid.hpp"
 #include "droplet_sph/core/ParticleSet.hpp"
@@ -22,6 +23,31 @@ using PairCoefficients = std::array<std::array<double, kNumPhases>, kNumPhases>;
 // cost nothing further. Returns the number of rows with Pi != 0.
 size_t computeSurfaceStress(const PairList& pairs, const PairCoefficients& alpha, double h,
                             size_t nRows, ParticleSet& ps);
+
+// At a free surface (gas: none, method.md 8) the outside has no particles, so the stress
+// form's outer half of the band and the gas's pressure are missing: the liquid's surface layer
+// would have to carry a tension (p ~ -alpha |gradC| there) and pairs up (the tensile
+// instability). The free surface takes the curvature form instead (CSF, Brackbill et al. 1992,
+// as in Morris 2000 and Adami et al. 2010), in three steps:
+//
+// freeSurfaceNormals: the colour gradient toward the empty outside from the support's deficit.
+// A full support sums to sum_j F_ij e_ij / sigma_j^2 ~ 0, so the outside's share is minus that
+// of the particles present (walls of the gas's colour, eq. 13, count as outside):
+//   gradC_i = -sigma_i sum_{j not gas} F_ij e_ij / sigma_j^2,
+// for liquid rows whose kernel support is less than fillCut full (fill_i = sum_j W_ij / sigma0;
+// deeper in, the sum is the lattice's disorder, not a surface); 0 elsewhere.
+void freeSurfaceNormals(const PairList& pairs, double h, size_t nRows, const std::vector<double>& fill,
+                        double fillCut, ParticleSet& ps);
+// freeSurfaceForces (after any eq. 12 correction of the normals, and with the ghosts' gradC
+// set): the curvature kappa_i = div n along the surface, the least-squares slope of n . t_i
+// over the neighbours with a normal (weights V_j |F_ij| / r_ij, t_i the tangent) - a fit along
+// the band needs no correction for its missing support - clamped to |kappa| <= 1 / dx, and
+// the force on each particle, volume 1 / sigma_i (the CSF force alpha kappa delta n),
+//   f_i = -2 alpha kappa_i gradC_i / sigma_i.
+// The 2: the liquid's half of the band (the outside's, equal on the same lattice, is missing)
+// integrates |gradC| to 1/2 across the surface. Returns the number of surface particles.
+size_t freeSurfaceForces(const PairList& pairs, double alpha, double dx, size_t nRows, const ParticleSet& ps,
+                         std::vector<Vec2>& force);
 
 // Pi from a colour gradient and a unit normal (eq. 9): alpha |gradC| (I/d - n n).
 inline Sym2 surfaceStress(double alpha, double gradCNorm, const Vec2& n) {
