@@ -259,7 +259,7 @@ void Solver::step() {
   Lap lap;
   const double dt = dt_;
   kick(0.5 * dt);
-  if (scene_.freeSurface) advanceNumberDensity(dt);
+  if (scene_.freeSurface && !getenv("FS_SUM")) advanceNumberDensity(dt);
   drift(dt);
   time_ += dt;  // the positions are now those of the new time
   applyDomainMaps();
@@ -326,22 +326,33 @@ void Solver::kick(double halfDt) {
 }
 
 // A free surface's number density by the continuity equation in the number-density form
-// (method.md 8; the summation's would fall short wherever the support is cut by the surface):
-//   d sigma_i / dt = sum_j (v_i - v_j) . grad_i W_ij = sum_j F_ij/r_ij (v_i - v_j) . (r_i - r_j),
+// (method.md 8; the summation's would fall short wherever the support is cut by the surface),
+// with the density diffusion of delta-SPH (Molteni & Colagrossi 2009; delta = 0.1) between
+// fluid particles, which damps the acoustic noise no gas radiates away here:
+//   d sigma_i / dt = sum_j F_ij/r_ij [(v_i - v_j) . (r_i - r_j) - 2 delta h c0 (sigma_j - sigma_i) / sigma_j],
 // over the pairs at the step's start, with the half-step velocities (the walls at rest).
 void Solver::advanceNumberDensity(double dt) {
   updateGhosts();  // the images' half-step velocities
+  copyToGhosts();  // ... and number densities
   const size_t nF = ps_.nFluid;
+  const double diffusion = 2.0 * (getenv("FS_DELTA") ? atof(getenv("FS_DELTA")) : kDensityDiffusion) * kernel_.h() * scene_.phases[kLiquid].c0;
+  std::vector<double>& rate = invS2_;  // scratch: the force pass refills it
+  rate.resize(nF);
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < nF; ++i) {
-    double rate = 0.0;
+    double sum = 0.0;
     for (uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
       const int32_t j = pairs_.j[k];
-      const Vec2 vj = ps_.phase[j] == kSolid ? Vec2(Vec2::Zero()) : ps_.v[j];
-      rate += pairs_.Fr[k] * (ps_.v[i] - vj).dot(ps_.r[i] - ps_.r[j]);
+      if (ps_.phase[j] == kSolid) {
+        sum += pairs_.Fr[k] * ps_.v[i].dot(ps_.r[i] - ps_.r[j]);
+        continue;
+      }
+      sum += pairs_.Fr[k] * ((ps_.v[i] - ps_.v[j]).dot(ps_.r[i] - ps_.r[j]) -
+                             diffusion * (ps_.sigma[j] - ps_.sigma[i]) / ps_.sigma[j]);
     }
-    ps_.sigma[i] += dt * rate;
+    rate[i] = sum;
   }
+  for (size_t i = 0; i < nF; ++i) ps_.sigma[i] += dt * rate[i];
 }
 
 void Solver::drift(double dt) {
@@ -520,15 +531,17 @@ void Solver::findNeighbours() {
 void Solver::computeNumberDensity() {
   const double w0 = kernel_.W(0.0);
   const bool freeSurface = scene_.freeSurface;
-  if (freeSurface) fill_.resize(ps_.nFluid);
+  if (freeSurface) fill_.resize(ps_.nFluid), shep_.resize(ps_.nFluid);
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < ps_.nFluid; ++i) {
     double sum = w0;
     for (uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) sum += pairs_.W[k];
-    if (freeSurface) fill_[i] = sum / sigma0_;
-    else ps_.sigma[i] = sum;
-    ps_.rho[i] = ps_.m[i] * ps_.sigma[i];
+    if (freeSurface) {
+      fill_[i] = sum / sigma0_;
+      if (getenv("FS_SUM")) ps_.sigma[i] = sum;
+    } else ps_.sigma[i] = sum;
   }
+  for (size_t i = 0; i < ps_.nFluid; ++i) ps_.rho[i] = ps_.m[i] * ps_.sigma[i];
 }
 
 // Tait equation of state per phase, paper eq. 7 in the form p = P0((rho/rho0)^gamma - 1) + b
@@ -538,6 +551,7 @@ void Solver::computePressure() {
   for (size_t i = 0; i < ps_.nFluid; ++i) {
     const PhaseProps& ph = scene_.phases[ps_.phase[i]];
     ps_.p[i] = ph.P0 * (powGamma(ps_.rho[i] / ph.rho0, ph.gamma) - 1.0) + ph.background;
+    if (scene_.freeSurface && getenv("FS_SUM") && ps_.p[i] < 0.0) ps_.p[i] = 0.0;
   }
 }
 
@@ -640,6 +654,18 @@ void Solver::computeAccelerations() {
     invS2_[k] = 1.0 / (ps_.sigma[k] * ps_.sigma[k]);
     pTerm_[k] = ps_.p[k] * invS2_[k];
   }
+  // A free surface has no background pressure to keep the liquid in compression: where p < 0
+  // the pairs take Monaghan's (2000) artificial stress against the tensile instability,
+  //   + (R_i + R_j) f_ij^4,  R = eps |p| / sigma^2 where p < 0 (eps = 0.2), f_ij = W_ij / W(dx).
+  const bool artificialStress = scene_.freeSurface;
+  if (artificialStress) {
+    tensile_.resize(n);
+#pragma omp parallel for schedule(static)
+    for (size_t k = 0; k < n; ++k) tensile_[k] = ps_.p[k] < 0.0 ? -(getenv("FS_EPS") ? atof(getenv("FS_EPS")) : kArtificialStress) * pTerm_[k] : 0.0;
+  }
+  const double invWdx = 1.0 / kernel_.W(scene_.dx);
+  const double* __restrict tensile = artificialStress ? tensile_.data() : nullptr;
+  const double* __restrict pairW = pairs_.W.data();
   // The pair viscosity by phases: the harmonic mean of two fluids; a wall pair the fluid's own.
   double etaPair[kNumPhases][kNumPhases];
   for (int a = 0; a < kNumPhases; ++a)
@@ -673,7 +699,12 @@ void Solver::computeAccelerations() {
       const int32_t j = nb[k];
       const double Fr = fr[k];
       const Vec2 dr = ri - r[j];
-      force -= (pTermI + pTerm[j]) * Fr * dr;
+      double pair = pTermI + pTerm[j];
+      if (tensile) {
+        const double f = pairW[k] * invWdx, f2 = f * f;
+        pair += (tensile[i] + tensile[j]) * f2 * f2;
+      }
+      force -= pair * Fr * dr;
       if (surfaceTension && (piI || hasPi[j])) {
         const Sym2& piJ = mirrorWall && phase[j] == kSolid ? Pi[i] : Pi[j];
         const Vec2 st = Fr * ((piTermI + piJ * invS2[j]) * dr);

@@ -35,6 +35,15 @@ int deepestWall(const std::vector<Wall>& walls, const Vec2& p) {
   return k >= 0 && walls[k].height(p) < 0.0 ? k : -1;
 }
 
+namespace {
+// The distance from a to b along wall w (around the loop on a closed surface).
+double alongWall(const Wall& w, double a, double b) {
+  const double d = std::abs(a - b);
+  return w.surface.isHalfPlane() ? d : std::min(d, w.surface.length() - d);
+}
+
+}  // namespace
+
 std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& scene,
                                           const std::vector<Wall>& walls, std::vector<FirstLayer>* layers) {
   const double dx = scene.dx, band = kernelSupportInH(scene.kernel) * scene.h();
@@ -54,10 +63,12 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
     const Wall& w = walls[k];
     std::vector<ContactLine>& lines = perWall[k];
     std::vector<Entry> layer;
+    std::vector<double> above;  // free surface: the coordinates of the fluid just above the layer
     auto consider = [&](size_t i) {
-      if (!w.surface.near(ps.r[i], dx)) return;  // a solid's bounding box: cheaper than its distance
+      if (!w.surface.near(ps.r[i], 1.5 * dx)) return;  // a solid's bounding box: cheaper than its distance
       const double h = w.height(ps.r[i]);
       if (h > -0.5 * dx && h < dx) layer.push_back({w.s(ps.r[i]), ps.phase[i]});
+      else if (scene.freeSurface && h >= dx && h < kLayerOccupied * dx) above.push_back(w.s(ps.r[i]));
     };
     for (size_t i = 0; i < ps.nFluid; ++i) consider(i);
     for (size_t i = ps.ghostBegin(); i < ps.size(); ++i)
@@ -67,12 +78,16 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
     std::sort(layer.begin(), layer.end(), bySite);
     const double gap = 2.0 * dx;
     // A free surface (gas: none) has no gas particles to meet: a run of liquid that ends with
-    // no neighbour within the gap meets the outside one dx on, at an empty site of the layer
-    // (not one behind a wall: a run along the floor ends at the side wall, not at a line).
+    // no neighbour within the gap meets the outside one dx on, at an empty site of the layer:
+    // not one behind a wall (a run along the floor ends at the side wall, not at a line), nor
+    // one under a particle that rose a little above the layer (within kLayerOccupied dx of the
+    // wall and 0.75 dx along it; a gap in the base, not its end).
     if (scene.freeSurface) {
       const size_t m = layer.size();
       const double length = w.surface.isHalfPlane() ? 0.0 : w.surface.length();
       auto empty = [&](double s) {
+        for (const double a : above)
+          if (alongWall(w, a, s) < 0.75 * dx) return false;
         const SurfacePoint q = w.closest(w.at(s));
         const Vec2 site = q.point + 0.5 * dx * q.normal;
         return std::none_of(walls.begin(), walls.end(), [&](const Wall& o) { return o.height(site) < 0.0; });
@@ -269,12 +284,6 @@ double Wetting::lineCapillaryNumber() const {
 }
 
 namespace {
-// The distance from a to b along wall w (around the loop on a closed surface).
-double alongWall(const Wall& w, double a, double b) {
-  const double d = std::abs(a - b);
-  return w.surface.isHalfPlane() ? d : std::min(d, w.surface.length() - d);
-}
-
 // The contact line on wall k nearest to s along the wall, or nullptr.
 const ContactLine* nearestLine(const std::vector<ContactLine>& lines, const std::vector<Wall>& walls, int k, double s) {
   const ContactLine* best = nullptr;
@@ -427,9 +436,11 @@ void Wetting::correctNormals(ParticleSet& ps) {
     const int32_t l = zoneLine_[i];
     if (l < 0) continue;
     const Vec2 n = lines_[l].normal(lineTheta_[l]);
-    // A free surface's liquid carries the whole band (computeFreeSurfaceStress): 2 alpha.
-    const double a = (scene_.freeSurface ? 2.0 : 1.0) * alpha * scale[l];
-    ps.Pi[i] = surfaceStress(a, ps.gradC[i].norm(), ps.phase[i] == kLiquid ? n : Vec2(-n));
+    if (scene_.freeSurface) {  // the CSF force takes the corrected normal from gradC (freeSurfaceForces)
+      ps.gradC[i] = scale[l] * ps.gradC[i].norm() * n;
+      continue;
+    }
+    ps.Pi[i] = surfaceStress(alpha * scale[l], ps.gradC[i].norm(), ps.phase[i] == kLiquid ? n : Vec2(-n));
     ps.hasPi[i] = 1;
   }
 }
@@ -443,6 +454,24 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
   // Per line Young's force and the interface's traction on the wall there (S_l).
   std::vector<Vec2> young(nl), traction(nl, Vec2::Zero());
   for (size_t l = 0; l < nl; ++l) young[l] = alpha * std::cos(lineTheta_[l]) * lines_[l].towardGas;
+  // At a free surface the CSF force (freeSurfaceForces) has no stress pairs with the walls and
+  // leaves out the interface's own pull at its end, alpha t along the interface; its part along
+  // the wall, -alpha cos(theta_act) t_gas, goes in beside Young's force (the contact-line force
+  // of Huber et al. 2016): alpha (cos theta_l - cos theta_act) t_gas. theta_act from the liquid's
+  // normals within a kernel support of x_l (n = n_wall cos theta + t_gas sin theta), weighted by
+  // W(|r_i - x_l|) |gradC_i|.
+  if (scene_.freeSurface)
+    for (size_t l = 0; l < nl; ++l) {
+      Vec2 n = Vec2::Zero();
+      auto add = [&](size_t i) {
+        const double d2 = (ps.r[i] - lines_[l].point).squaredNorm();
+        if (ps.phase[i] == kLiquid && d2 < support2) n += kernel.W(std::sqrt(d2)) * ps.gradC[i];
+      };
+      for (size_t i = 0; i < ps.nFluid; ++i) add(i);
+      for (size_t i = ps.ghostBegin(); i < ps.size(); ++i) add(i);
+      const double cosAct = n.squaredNorm() > 0.0 ? n.normalized().dot(lines_[l].wallNormal) : std::cos(lineTheta_[l]);
+      young[l] = alpha * (std::cos(lineTheta_[l]) - cosAct) * lines_[l].towardGas;
+    }
   Vec2 total = Vec2::Zero();
   for (size_t i = 0; i < ps.nFluid; ++i) {
     const Vec2& t = wallTangential[i];
