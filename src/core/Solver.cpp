@@ -4,6 +4,8 @@
 
 #include <omp.h>
 
+#include <Eigen/LU>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -54,6 +56,7 @@ Solver::Solver(const Scene& scene)
   for (int k = -wallLayers_ - 1; k <= wallLayers_ + 1; ++k)
     for (int l = -wallLayers_ - 1; l <= wallLayers_ + 1; ++l)
       sigma0_ += kernel_.W(scene_.dx * std::sqrt(double(k * k + l * l)));
+  if (scene_.freeSurface) freeSurfaceBand_ = freeSurfaceBand(kernel_, scene_.dx, sigma0_, kFreeSurfaceFillCut);
   fillLattice();
   evaluateForces();
   dt_ = chooseTimeStep();
@@ -259,7 +262,7 @@ void Solver::step() {
   Lap lap;
   const double dt = dt_;
   kick(0.5 * dt);
-  if (scene_.freeSurface && !getenv("FS_SUM")) advanceNumberDensity(dt);
+  if (scene_.freeSurface) advanceNumberDensity(dt);
   drift(dt);
   time_ += dt;  // the positions are now those of the new time
   applyDomainMaps();
@@ -327,15 +330,36 @@ void Solver::kick(double halfDt) {
 
 // A free surface's number density by the continuity equation in the number-density form
 // (method.md 8; the summation's would fall short wherever the support is cut by the surface),
-// with the density diffusion of delta-SPH (Molteni & Colagrossi 2009; delta = 0.1) between
-// fluid particles, which damps the acoustic noise no gas radiates away here:
-//   d sigma_i / dt = sum_j F_ij/r_ij [(v_i - v_j) . (r_i - r_j) - 2 delta h c0 (sigma_j - sigma_i) / sigma_j],
-// over the pairs at the step's start, with the half-step velocities (the walls at rest).
+// with the density diffusion of delta-SPH between fluid particles (Molteni & Colagrossi 2009,
+// with the correction of Antuono et al. 2010; delta = 0.1), which damps the acoustic noise no
+// gas radiates away here:
+//   d sigma_i / dt = sum_j F_ij/r_ij [(v_i - v_j) . (r_i - r_j) - delta h c0 psi_ij / sigma_j],
+//   psi_ij = 2 (sigma_j - sigma_i) - (<grad sigma>_i + <grad sigma>_j) . (r_j - r_i),
+// <grad sigma> the renormalised gradient (exact for a linear field, so that the diffusion
+// vanishes for one also where the support is cut by the surface). Over the pairs at the step's
+// start, with the half-step velocities; a wall is at rest and takes no part in the diffusion.
 void Solver::advanceNumberDensity(double dt) {
   updateGhosts();  // the images' half-step velocities
   copyToGhosts();  // ... and number densities
   const size_t nF = ps_.nFluid;
-  const double diffusion = 2.0 * (getenv("FS_DELTA") ? atof(getenv("FS_DELTA")) : kDensityDiffusion) * kernel_.h() * scene_.phases[kLiquid].c0;
+  const double diffusion = kDensityDiffusion * kernel_.h() * scene_.phases[kLiquid].c0;
+  gradSigma_.resize(ps_.size());
+#pragma omp parallel for schedule(static)
+  for (size_t i = 0; i < nF; ++i) {
+    Eigen::Matrix2d B = Eigen::Matrix2d::Zero();
+    Vec2 d = Vec2::Zero();
+    for (uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) {
+      const int32_t j = pairs_.j[k];
+      if (ps_.phase[j] == kSolid) continue;
+      const Vec2 rji = ps_.r[j] - ps_.r[i];
+      const double w = -pairs_.Fr[k] / ps_.sigma[j];  // V_j |F_ij| / r_ij
+      B += w * rji * rji.transpose();
+      d += w * (ps_.sigma[j] - ps_.sigma[i]) * rji;
+    }
+    gradSigma_[i] = std::abs(B.determinant()) > 1e-12 * B.squaredNorm() ? Vec2(B.inverse() * d) : Vec2(Vec2::Zero());
+  }
+  for (size_t g = 0; g < ps_.nGhost; ++g)
+    gradSigma_[ps_.ghostBegin() + g] = ps_.ghosts[g].velocity(gradSigma_[ps_.ghosts[g].source]);
   std::vector<double>& rate = invS2_;  // scratch: the force pass refills it
   rate.resize(nF);
 #pragma omp parallel for schedule(static)
@@ -347,11 +371,13 @@ void Solver::advanceNumberDensity(double dt) {
         sum += pairs_.Fr[k] * ps_.v[i].dot(ps_.r[i] - ps_.r[j]);
         continue;
       }
-      sum += pairs_.Fr[k] * ((ps_.v[i] - ps_.v[j]).dot(ps_.r[i] - ps_.r[j]) -
-                             diffusion * (ps_.sigma[j] - ps_.sigma[i]) / ps_.sigma[j]);
+      const Vec2 rji = ps_.r[j] - ps_.r[i];
+      const double psi = 2.0 * (ps_.sigma[j] - ps_.sigma[i]) - (gradSigma_[i] + gradSigma_[j]).dot(rji);
+      sum += pairs_.Fr[k] * (-(ps_.v[i] - ps_.v[j]).dot(rji) - diffusion * psi / ps_.sigma[j]);
     }
     rate[i] = sum;
   }
+#pragma omp parallel for schedule(static)
   for (size_t i = 0; i < nF; ++i) ps_.sigma[i] += dt * rate[i];
 }
 
@@ -531,14 +557,13 @@ void Solver::findNeighbours() {
 void Solver::computeNumberDensity() {
   const double w0 = kernel_.W(0.0);
   const bool freeSurface = scene_.freeSurface;
-  if (freeSurface) fill_.resize(ps_.nFluid), shep_.resize(ps_.nFluid);
+  if (freeSurface) fill_.resize(ps_.nFluid);
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < ps_.nFluid; ++i) {
     double sum = w0;
     for (uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) sum += pairs_.W[k];
     if (freeSurface) {
       fill_[i] = sum / sigma0_;
-      if (getenv("FS_SUM")) ps_.sigma[i] = sum;
     } else ps_.sigma[i] = sum;
   }
   for (size_t i = 0; i < ps_.nFluid; ++i) ps_.rho[i] = ps_.m[i] * ps_.sigma[i];
@@ -551,7 +576,6 @@ void Solver::computePressure() {
   for (size_t i = 0; i < ps_.nFluid; ++i) {
     const PhaseProps& ph = scene_.phases[ps_.phase[i]];
     ps_.p[i] = ph.P0 * (powGamma(ps_.rho[i] / ph.rho0, ph.gamma) - 1.0) + ph.background;
-    if (scene_.freeSurface && getenv("FS_SUM") && ps_.p[i] < 0.0) ps_.p[i] = 0.0;
   }
 }
 
@@ -580,7 +604,7 @@ void Solver::computeSurfaceTension() {
     freeSurfaceNormals(pairs_, kernel_.h(), ps_.nFluid, fill_, kFreeSurfaceFillCut, ps_);
     if (corrected) wetting_.correctNormals(ps_);
     for (size_t g = 0; g < ps_.nGhost; ++g) ps_.gradC[base + g] = ps_.ghosts[g].velocity(ps_.gradC[ps_.ghosts[g].source]);
-    interfaceParticles_ = freeSurfaceForces(pairs_, scene_.surfaceTension.alpha, scene_.dx, ps_.nFluid, ps_, surfaceForce_);
+    interfaceParticles_ = freeSurfaceForces(pairs_, scene_.surfaceTension.alpha / freeSurfaceBand_, scene_.dx, ps_.nFluid, ps_, surfaceForce_);
     return;
   }
   const size_t rows = ps_.nFluid + (wallRows ? ps_.nWall : 0);
@@ -661,7 +685,7 @@ void Solver::computeAccelerations() {
   if (artificialStress) {
     tensile_.resize(n);
 #pragma omp parallel for schedule(static)
-    for (size_t k = 0; k < n; ++k) tensile_[k] = ps_.p[k] < 0.0 ? -(getenv("FS_EPS") ? atof(getenv("FS_EPS")) : kArtificialStress) * pTerm_[k] : 0.0;
+    for (size_t k = 0; k < n; ++k) tensile_[k] = ps_.p[k] < 0.0 ? -kArtificialStress * pTerm_[k] : 0.0;
   }
   const double invWdx = 1.0 / kernel_.W(scene_.dx);
   const double* __restrict tensile = artificialStress ? tensile_.data() : nullptr;
@@ -686,10 +710,15 @@ void Solver::computeAccelerations() {
   const Sym2* __restrict Pi = ps_.Pi.data();
   // A free surface's CSF force (freeSurfaceForces); the stress pairs are then all zero.
   const Vec2* __restrict csf = scene_.freeSurface && surfaceTension ? surfaceForce_.data() : nullptr;
+  const bool tic = scene_.freeSurface;
+  const double* __restrict fillI = fill_.data();
 // Dynamic: interface rows cost more, and they sit together in the cell-sorted order.
 #pragma omp parallel for schedule(dynamic, 128)
   for (size_t i = 0; i < ps_.nFluid; ++i) {
-    const double invS2i = invS2[i], pTermI = pTerm[i];
+    const double invS2i = invS2[i];
+    // Tensile-instability control (Sun et al. 2018) at a free surface: a particle under
+    // tension inside the liquid takes p_j - p_i in place of p_i + p_j.
+    const double pTermI = tic && pTerm[i] < 0.0 && fillI[i] >= kFreeSurfaceFillCut ? -pTerm[i] : pTerm[i];
     const double* etaI = etaPair[phase[i]];
     const Vec2 ri = r[i], vi = v[i];
     const bool piI = surfaceTension && hasPi[i];
@@ -749,6 +778,9 @@ double Solver::chooseTimeStep() {
     double rhoMin = std::numeric_limits<double>::infinity();
     for (int ph : {kLiquid, kGas})
       if (scene_.phases[ph].present) rhoMin = std::min(rhoMin, scene_.phases[ph].rho0);
+    // Brackbill's limit takes the mean density of the interface's two sides: at a free
+    // surface half the liquid's (the capillary waves run sqrt(2) faster without a gas).
+    if (scene_.freeSurface) rhoMin *= 0.5;
     const double capillary = 0.25 * std::sqrt(rhoMin * h * h * h / (2 * kPi * scene_.surfaceTension.alpha));
     if (capillary < limit) {
       limit = capillary;

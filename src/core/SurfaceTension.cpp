@@ -1,6 +1,7 @@
 #include "droplet_sph/core/SurfaceTension.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 namespace droplet_sph {
 
@@ -20,6 +21,27 @@ void freeSurfaceNormals(const PairList& pairs, double h, size_t nRows, const std
     }
     ps.gradC[i] = g.norm() >= tiny ? g : Vec2(Vec2::Zero());
   }
+}
+
+double freeSurfaceBand(const Kernel& kernel, double dx, double sigma0, double fillCut) {
+  // A particle `depth` rows below the surface of a half lattice (the liquid at y < 0): its
+  // fill and |gradC| from the rows below the surface, as freeSurfaceNormals computes them.
+  const int reach = static_cast<int>(std::ceil(kernel.support() / dx)) + 1;
+  double band = 0.0;
+  for (int depth = 0; depth <= reach; ++depth) {
+    const double yi = -(depth + 0.5) * dx;
+    double fill = kernel.W(0.0), g = 0.0;
+    for (int row = 0; row <= depth + reach; ++row)
+      for (int col = -reach; col <= reach; ++col) {
+        if (row == depth && col == 0) continue;
+        const double y = yi + (row + 0.5) * dx, r = std::hypot(col * dx, y);  // y = y_i - y_j
+        if (r >= kernel.support()) continue;
+        fill += kernel.W(r);
+        g -= kernel.dWdr(r) / r * y / sigma0;  // sigma_i / sigma_j^2 = 1 / sigma0 on the lattice
+      }
+    if (fill / sigma0 < fillCut) band += std::abs(g) * dx;
+  }
+  return band;
 }
 
 size_t freeSurfaceForces(const PairList& pairs, double alpha, double dx, size_t nRows, const ParticleSet& ps,
@@ -43,7 +65,7 @@ size_t freeSurfaceForces(const PairList& pairs, double alpha, double dx, size_t 
       den += w * along * along;
     }
     const double kappa = den > 0.0 ? std::clamp(num / den, -1.0 / dx, 1.0 / dx) : 0.0;
-    force[i] = -2.0 * alpha * kappa * gi / ps.sigma[i];
+    force[i] = -alpha * kappa * gi / ps.sigma[i];
   }
   return count;
 }

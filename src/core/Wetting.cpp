@@ -55,6 +55,7 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
   struct Entry {
     double s;
     int phase;
+    bool surface = false;  // gas: none - the particle has a free-surface normal (gradC != 0)
   };
   // The walls are independent: one per thread, the lines gathered in wall order after.
   std::vector<std::vector<ContactLine>> perWall(walls.size());
@@ -63,12 +64,10 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
     const Wall& w = walls[k];
     std::vector<ContactLine>& lines = perWall[k];
     std::vector<Entry> layer;
-    std::vector<double> above;  // free surface: the coordinates of the fluid just above the layer
     auto consider = [&](size_t i) {
-      if (!w.surface.near(ps.r[i], 1.5 * dx)) return;  // a solid's bounding box: cheaper than its distance
+      if (!w.surface.near(ps.r[i], dx)) return;  // a solid's bounding box: cheaper than its distance
       const double h = w.height(ps.r[i]);
-      if (h > -0.5 * dx && h < dx) layer.push_back({w.s(ps.r[i]), ps.phase[i]});
-      else if (scene.freeSurface && h >= dx && h < kLayerOccupied * dx) above.push_back(w.s(ps.r[i]));
+      if (h > -0.5 * dx && h < dx) layer.push_back({w.s(ps.r[i]), ps.phase[i], ps.gradC[i].squaredNorm() > 0.0});
     };
     for (size_t i = 0; i < ps.nFluid; ++i) consider(i);
     for (size_t i = ps.ghostBegin(); i < ps.size(); ++i)
@@ -78,36 +77,34 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
     std::sort(layer.begin(), layer.end(), bySite);
     const double gap = 2.0 * dx;
     // A free surface (gas: none) has no gas particles to meet: a run of liquid that ends with
-    // no neighbour within the gap meets the outside one dx on, at an empty site of the layer:
-    // not one behind a wall (a run along the floor ends at the side wall, not at a line), nor
-    // one under a particle that rose a little above the layer (within kLayerOccupied dx of the
-    // wall and 0.75 dx along it; a gap in the base, not its end).
+    // no neighbour within the gap, at a particle of the free surface (one with a normal: a
+    // particle risen a little above the layer leaves a gap in the base, not an end), meets the
+    // outside one dx on, at an empty site of the layer - not one behind a wall (a run along the
+    // floor ends at the side wall, not at a line).
     if (scene.freeSurface) {
       const size_t m = layer.size();
       const double length = w.surface.isHalfPlane() ? 0.0 : w.surface.length();
       auto empty = [&](double s) {
-        for (const double a : above)
-          if (alongWall(w, a, s) < 0.75 * dx) return false;
         const SurfacePoint q = w.closest(w.at(s));
         const Vec2 site = q.point + 0.5 * dx * q.normal;
         return std::none_of(walls.begin(), walls.end(), [&](const Wall& o) { return o.height(site) < 0.0; });
       };
       for (size_t i = 0; i < m; ++i) {
-        if (layer[i].phase != kLiquid) continue;
+        if (layer[i].phase != kLiquid || !layer[i].surface) continue;
         const bool first = i == 0, last = i + 1 == m;
         const double before = first ? (length > 0 ? layer[i].s - (layer[m - 1].s - length) : HUGE_VAL) : layer[i].s - layer[i - 1].s;
         const double after = last ? (length > 0 ? layer[0].s + length - layer[i].s : HUGE_VAL) : layer[i + 1].s - layer[i].s;
         for (const double sv : {before > gap ? layer[i].s - dx : NAN, after > gap ? layer[i].s + dx : NAN}) {
           if (std::isnan(sv)) continue;
           const double wrapped = length > 0 ? sv - length * std::floor(sv / length) : sv;
-          if (empty(wrapped)) layer.push_back({wrapped, kGas});
+          if (empty(wrapped)) layer.push_back({wrapped, kGas, false});
         }
       }
       std::sort(layer.begin(), layer.end(), bySite);
     }
     // A closed surface: the layer goes on across s = 0 (its first entry again, one length on).
     const size_t n = layer.size();
-    if (!w.surface.isHalfPlane()) layer.push_back({layer[0].s + w.surface.length(), layer[0].phase});
+    if (!w.surface.isHalfPlane()) layer.push_back({layer[0].s + w.surface.length(), layer[0].phase, layer[0].surface});
     // A single particle of the other phase between two of one phase is noise.
     for (size_t i = 1; i + 1 < layer.size(); ++i)
       if (layer[i - 1].phase == layer[i + 1].phase && layer[i].phase != layer[i - 1].phase &&

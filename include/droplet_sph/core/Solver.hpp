@@ -53,7 +53,7 @@ struct SolverState {
 constexpr double kFreeSurfaceFillCut = 0.97;
 // ... and one whose support is less full than this lies in its outermost layer (the
 // diagnostics' interface points: dx / 2 out along its normal).
-constexpr double kOuterLayerFill = 0.75;
+constexpr double kOuterLayerFill = 0.88;
 // gas: none - delta-SPH's density diffusion coefficient and Monaghan's artificial stress factor
 // (Solver::advanceNumberDensity, computeAccelerations), the values of those papers.
 constexpr double kDensityDiffusion = 0.1, kArtificialStress = 0.2;
@@ -158,8 +158,8 @@ private:
   bool rebuildPairs_ = true;         // before the next force evaluation
   long pairListBuilds_ = 0;
   std::vector<Vec2> rAtBuild_;       // fluid positions at the last pair-list build
-  std::vector<double> fill_, shep_;           // gas: none - per fluid particle sum_j W_ij / sigma0
-  std::vector<Vec2> surfaceForce_;     // gas: none - per fluid particle, the CSF force
+  std::vector<double> fill_;           // gas: none - per fluid particle sum_j W_ij / sigma0
+  std::vector<Vec2> surfaceForce_, gradSigma_;     // gas: none - per fluid particle, the CSF force
   std::vector<double> invS2_, pTerm_, tensile_;  // per particle 1/sigma^2, p/sigma^2 (force pass scratch)
   // Per wall particle (index - nFluid): the tangent of the wall side it lies deepest behind.
   std::vector<Vec2> wallTangent_;
@@ -167,6 +167,7 @@ private:
   // its wall neighbours exert (Wetting::applyLineForces takes its sum back at each line).
   std::vector<Vec2> wallTangentialStress_;
   double sigma0_ = 0.0;
+  double freeSurfaceBand_ = 0.5;  // gas: none - freeSurfaceBand on this lattice
   double eta_[kNumPhases] = {0, 0, 0};
   double time_ = 0.0;
   long steps_ = 0;

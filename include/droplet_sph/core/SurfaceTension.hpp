@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "droplet_sph/core/CellGrid.hpp"
+#include "droplet_sph/core/Kernels.hpp"
 #include "droplet_sph/core/ParticleSet.hpp"
 
 namespace droplet_sph {
@@ -38,14 +39,18 @@ size_t computeSurfaceStress(const PairList& pairs, const PairCoefficients& alpha
 // deeper in, the sum is the lattice's disorder, not a surface); 0 elsewhere.
 void freeSurfaceNormals(const PairList& pairs, double h, size_t nRows, const std::vector<double>& fill,
                         double fillCut, ParticleSet& ps);
+// freeSurfaceBand: the integral of |gradC| across a flat surface of the lattice, over the rows
+// that carry a gradient (fill < fillCut): 1/2 for the whole support (the liquid's half of the
+// band; the outside's half is missing), 0.463 for the quintic at h = dx with the cut at 0.9.
+double freeSurfaceBand(const Kernel& kernel, double dx, double sigma0, double fillCut);
 // freeSurfaceForces (after any eq. 12 correction of the normals, and with the ghosts' gradC
 // set): the curvature kappa_i = div n along the surface, the least-squares slope of n . t_i
 // over the neighbours with a normal (weights V_j |F_ij| / r_ij, t_i the tangent) - a fit along
 // the band needs no correction for its missing support - clamped to |kappa| <= 1 / dx, and
 // the force on each particle, volume 1 / sigma_i (the CSF force alpha kappa delta n),
-//   f_i = -2 alpha kappa_i gradC_i / sigma_i.
-// The 2: the liquid's half of the band (the outside's, equal on the same lattice, is missing)
-// integrates |gradC| to 1/2 across the surface. Returns the number of surface particles.
+//   f_i = -(alpha / band) kappa_i gradC_i / sigma_i,
+// with `alpha` the scene's alpha / freeSurfaceBand, so that a flat surface's band carries
+// exactly alpha. Returns the number of surface particles.
 size_t freeSurfaceForces(const PairList& pairs, double alpha, double dx, size_t nRows, const ParticleSet& ps,
                          std::vector<Vec2>& force);
 

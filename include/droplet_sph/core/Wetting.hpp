@@ -50,12 +50,10 @@ struct ContactLine {
 // Contact lines on every wall side: where the phase changes between neighbours of the
 // first fluid layer (height < dx; ghosts included, so mirrored lines appear too), midway
 // between the outermost liquid particle and its gas neighbour, on the wall surface. Runs of
-// a single particle are treated as noise; a gap of more than 2 dx breaks a run.
+// a single particle are treated as noise; a gap of more than 2 dx breaks a run. With gas: none
+// a run that ends at a particle of the free surface (gradC != 0, from the last surface stress)
+// meets the outside one dx on, unless that site lies behind a wall.
 // `layers[w]` gets the phase counts of wall w's first layer.
-// With gas: none a run of liquid in the first layer that ends with no neighbour within the gap
-// meets the outside at the empty site dx on; a site under a fluid particle less than this
-// many dx above the wall is not empty (a gap in the base).
-constexpr double kLayerOccupied = 1.25;
 struct FirstLayer {
   size_t liquid = 0, total = 0;
   int majority() const { return 2 * liquid > total ? kLiquid : kGas; }  // kGas if empty
