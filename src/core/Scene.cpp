@@ -516,7 +516,7 @@ Scene buildScene(const YAML::Node& root) {
                  num(support));
     }
   }
-  // gas: none - a free-surface liquid (method.md 8): the gas's region is empty, and phases.gas,
+  // gas: none - a free-surface liquid (Solver.hpp): the gas's region is empty, and phases.gas,
   // if given, is not used, so that `--set gas=none` turns any two-phase scene into one.
   s.freeSurface = top.text("gas", std::string("particles"), {"particles", "none"}) == "none";
   {

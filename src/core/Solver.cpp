@@ -329,7 +329,7 @@ void Solver::kick(double halfDt) {
 }
 
 // A free surface's number density by the continuity equation in the number-density form
-// (method.md 8; the summation's would fall short wherever the support is cut by the surface),
+// (the summation's would fall short wherever the support is cut by the surface),
 // with the density diffusion of delta-SPH between fluid particles (Molteni & Colagrossi 2009,
 // with the correction of Antuono et al. 2010; delta = 0.1), which damps the acoustic noise no
 // gas radiates away here:

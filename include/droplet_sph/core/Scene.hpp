@@ -205,7 +205,7 @@ struct Scene {
   std::array<BoundaryType, 4> boundary{BoundaryType::NoSlip, BoundaryType::NoSlip,
                                        BoundaryType::NoSlip, BoundaryType::NoSlip};
   std::array<PhaseProps, 2> phases;  // [kLiquid], [kGas]
-  // gas: none (method.md 8): a free-surface liquid, no gas particles; the gas's region (fill,
+  // gas: none (Solver.hpp): a free-surface liquid, no gas particles; the gas's region (fill,
   // gas bodies) is left empty and phases[kGas] is not present. The liquid's background
   // pressure is set to 0 (the value given is kept here for the run's note).
   bool freeSurface = false;

@@ -48,14 +48,26 @@ struct SolverState {
   WettingState wetting;
 };
 
-// gas: none - a liquid particle whose support is less full than this carries the free-surface
-// stress (computeFreeSurfaceStress): the outermost three layers of a flat surface (method.md 8).
+// gas: none - the free-surface liquid (README "Free-surface liquid"; bench/RESULTS.md). What
+// changes against two phases, each in one place:
+//  - the number density by the continuity equation with delta-SPH's diffusion
+//    (advanceNumberDensity); the summation only measures how full each support is (fill);
+//  - surface tension in the CSF form at the liquid's surface (SurfaceTension.hpp,
+//    freeSurfaceNormals / freeSurfaceForces) on the particles whose support is less than
+//    kFreeSurfaceFillCut full: the outermost one or two layers;
+//  - the pressure: no background (the outside is at p = 0); where p < 0 inside the liquid the
+//    tensile-instability control of Sun et al. (2018) and Monaghan's (2000) artificial stress
+//    (computeAccelerations);
+//  - the contact line at the end of the liquid's first layer (findContactLines), Young's force
+//    with the interface's missing end pull (Wetting::applyLineForces), and the capillary time
+//    step from half the liquid's density (chooseTimeStep).
 constexpr double kFreeSurfaceFillCut = 0.97;
-// ... and one whose support is less full than this lies in its outermost layer (the
-// diagnostics' interface points: dx / 2 out along its normal).
+// A particle whose support is less full than this lies in the outermost layer (the
+// diagnostics' interface points: dx / 2 out along its normal; a flat lattice's is 0.78 full at
+// h = dx, 0.72 at 1.3 dx, its second layer 0.99 / 0.96).
 constexpr double kOuterLayerFill = 0.88;
-// gas: none - delta-SPH's density diffusion coefficient and Monaghan's artificial stress factor
-// (Solver::advanceNumberDensity, computeAccelerations), the values of those papers.
+// delta-SPH's density diffusion coefficient and Monaghan's artificial stress factor, the
+// values of those papers.
 constexpr double kDensityDiffusion = 0.1, kArtificialStress = 0.2;
 
 class Solver {
@@ -125,7 +137,7 @@ private:
   void fillLattice();
   // -- one step, in order
   void kick(double halfDt);
-  void advanceNumberDensity(double dt);  // gas: none - the continuity equation (method.md 8)
+  void advanceNumberDensity(double dt);  // gas: none - the continuity equation
   void drift(double dt);
   void applyDomainMaps();      // periodic wrap, reflection at symmetry planes
   void checkState() const;     // NaN / Inf / outside the domain -> BlowUpError

@@ -25,11 +25,12 @@ using PairCoefficients = std::array<std::array<double, kNumPhases>, kNumPhases>;
 size_t computeSurfaceStress(const PairList& pairs, const PairCoefficients& alpha, double h,
                             size_t nRows, ParticleSet& ps);
 
-// At a free surface (gas: none, method.md 8) the outside has no particles, so the stress
-// form's outer half of the band and the gas's pressure are missing: the liquid's surface layer
-// would have to carry a tension (p ~ -alpha |gradC| there) and pairs up (the tensile
-// instability). The free surface takes the curvature form instead (CSF, Brackbill et al. 1992,
-// as in Morris 2000 and Adami et al. 2010), in three steps:
+// At a free surface (gas: none) the outside has no particles, so the stress form's outer half
+// of the band and the gas's pressure are missing: the liquid's surface layer would have to
+// carry a tension (p ~ -alpha |gradC| there) and pairs up (the tensile instability; measured:
+// the Laplace drop's surface clumps in pairs and the drop stays square). The free surface
+// takes the curvature form instead (CSF, Brackbill et al. 1992, as in Morris 2000), in three
+// steps:
 //
 // freeSurfaceNormals: the colour gradient toward the empty outside from the support's deficit.
 // A full support sums to sum_j F_ij e_ij / sigma_j^2 ~ 0, so the outside's share is minus that
@@ -41,16 +42,16 @@ void freeSurfaceNormals(const PairList& pairs, double h, size_t nRows, const std
                         double fillCut, ParticleSet& ps);
 // freeSurfaceBand: the integral of |gradC| across a flat surface of the lattice, over the rows
 // that carry a gradient (fill < fillCut): 1/2 for the whole support (the liquid's half of the
-// band; the outside's half is missing), 0.463 for the quintic at h = dx with the cut at 0.9.
+// band; the outside's half is missing), 0.463 for the quintic at h = dx and a cut of 0.97 (the
+// outermost row only), 0.496 at h = 1.3 dx (two rows).
 double freeSurfaceBand(const Kernel& kernel, double dx, double sigma0, double fillCut);
 // freeSurfaceForces (after any eq. 12 correction of the normals, and with the ghosts' gradC
 // set): the curvature kappa_i = div n along the surface, the least-squares slope of n . t_i
 // over the neighbours with a normal (weights V_j |F_ij| / r_ij, t_i the tangent) - a fit along
 // the band needs no correction for its missing support - clamped to |kappa| <= 1 / dx, and
 // the force on each particle, volume 1 / sigma_i (the CSF force alpha kappa delta n),
-//   f_i = -(alpha / band) kappa_i gradC_i / sigma_i,
-// with `alpha` the scene's alpha / freeSurfaceBand, so that a flat surface's band carries
-// exactly alpha. Returns the number of surface particles.
+//   f_i = -alpha' kappa_i gradC_i / sigma_i,   alpha' = alpha / freeSurfaceBand (the argument),
+// so that a flat surface's band carries exactly alpha. Returns the number of surface particles.
 size_t freeSurfaceForces(const PairList& pairs, double alpha, double dx, size_t nRows, const ParticleSet& ps,
                          std::vector<Vec2>& force);
 

@@ -1,0 +1,66 @@
+// gas: none, the free-surface liquid, against the exact references the two-phase cases meet
+// (bench/RESULTS.md, "Free-surface liquid": the same cases side by side with two phases).
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "../core/TestUtil.hpp"
+
+using namespace droplet_sph;
+
+namespace {
+
+Scene scene(const std::string& file, Overrides o) {
+  o.insert(o.begin(), {"gas", "none"});
+  return loadSceneFile(test::sourcePath("config/scenes/" + file), o);
+}
+
+TEST(FreeSurface, LaplaceJumpWithoutTheGas) {
+  Solver* s = nullptr;
+  auto m = test::runCaseMetrics(scene("laplace.yaml", {{"time.end", "1.0"}}), &s);
+  const double err = m["pressure_jump"] / m["pressure_jump_exact"] - 1;
+  std::cout << "free-surface laplace dx 1/40: jump " << m["pressure_jump"] << " (error " << err << "), spurious Ca "
+            << m["spurious_capillary_number"] << ", " << s->particles().nFluid << " particles\n";
+  EXPECT_EQ(s->particles().nFluid, 316u);  // the drop's only (two phases: 1600)
+  // Measured +0.8% (two phases: +0.3%); 3% leaves room for the curvature's depth bias
+  // (kappa from the outer two rows, ~1 dx inside the surface: +dx/R = +4% at worst).
+  EXPECT_LT(std::abs(err), 0.03);
+  // Measured 0.006, ten times the two phases' (no gas damps the surface's noise): 0.02.
+  EXPECT_LT(m["spurious_capillary_number"], 0.02);
+}
+
+TEST(FreeSurface, OscillatingRodPeriodWithoutOuterFluid) {
+  // The quarter rod (0.5/30, 98 particles) with nothing outside: the inviscid period
+  // 2 pi / sqrt(6 alpha / (rho R^3)) = 0.2083, with viscous damping 0.2121. Measured 0.2174
+  // (+2.5%; two phases: +4.4% against theirs); 6% is the two-phase test's bound. The damping
+  // is not asserted: measured 0.4 against 5.7 (bench/RESULTS.md: a miss).
+  auto m = test::runCaseMetrics(scene("rod.yaml", {}));
+  std::cout << "free-surface rod: period " << m["period"] << " (theory " << m["period_irrotational_theory"]
+            << "), damping " << m["damping_rate"] << " (theory " << m["damping_rate_irrotational_theory"] << ")\n";
+  EXPECT_NEAR(m["period_exact"], 2 * kPi / std::sqrt(6 / std::pow(0.1875, 3)), 1e-9);
+  EXPECT_NEAR(m["period"] / m["period_irrotational_theory"], 1.0, 0.06);
+}
+
+TEST(FreeSurface, Relax60ReachesTheExactCap) {
+  // The paper's relaxation to 60 degrees (eq. 12 with eq. 13) at 0.5/30, t = 4.4: measured
+  // base angle 59.59 (the angle of the exact cap of the measured wetted length) and D/D0
+  // 1.4003 against the exact 1.3939 (+0.46%; two phases 59.56 by the circle fit, D/D0
+  // 1.448). Bounds: 2 degrees and 2%, the corrected model's test with two phases.
+  auto m = test::runCaseMetrics(scene("relax60.yaml", {{"resolution.dx", "0.5/30"}}));
+  std::cout << "free-surface relax60 0.5/30: base angle " << m["contact_angle_base_deg"] << ", fit "
+            << m["contact_angle_fit_deg"] << ", D/D0 " << m["spread_factor"] << " (exact " << m["spread_factor_exact"] << ")\n";
+  EXPECT_NEAR(m["contact_angle_base_deg"], 60.0, 2.0);
+  EXPECT_NEAR(m["spread_factor"] / m["spread_factor_exact"], 1.0, 0.02);
+}
+
+TEST(FreeSurface, LineForceHolds60) {
+  // The line-force closure (Young's force with the interface's missing end pull): measured
+  // base angle 61.5 and D/D0 -1.7% at 0.5/30, t = 4.4. Bounds 3 degrees and 3%.
+  auto m = test::runCaseMetrics(scene("relax60.yaml", {{"resolution.dx", "0.5/30"}, {"wetting.closure", "line_force"}}));
+  std::cout << "free-surface line force 60, 0.5/30: base angle " << m["contact_angle_base_deg"] << ", D/D0 "
+            << m["spread_factor"] << " (exact " << m["spread_factor_exact"] << ")\n";
+  EXPECT_NEAR(m["contact_angle_base_deg"], 60.0, 3.0);
+  EXPECT_NEAR(m["spread_factor"] / m["spread_factor_exact"], 1.0, 0.03);
+}
+
+}  // namespace
