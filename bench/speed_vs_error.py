@@ -2,7 +2,8 @@
 """Speed against error (bench/speed_vs_error.sh): speed_vs_error.py OUT_DIR
 
 Reads OUT_DIR/<case>_<kernel>_<N>/summary.json, computes each run's error against its
-exact reference (method.md 5), writes bench/speed_vs_error.csv and bench/speed_vs_error.png
+exact reference (method.md 5; the free surface's rod against the inviscid period without an
+outer fluid), writes bench/speed_vs_error.csv and bench/speed_vs_error.png
 (log-log error against wall time, one panel per case, the Pareto front drawn), and prints a
 markdown table and the best setting per case."""
 import csv
@@ -92,9 +93,12 @@ print()
 fig, axes = plt.subplots(1, len(CASES), figsize=(4 * len(CASES), 3.6))
 for ax, (case, label) in zip(axes, CASES):
     done = [r for r in rows if r["case"] == case and r["status"] == "finished"]
-    for kernel, marker in (("quintic", "o"), ("wendland_c2", "s")):
+    for kernel, marker in (("quintic", "o"), ("wendland_c2", "s"), ("freesurface", "^")):
         rs = sorted([r for r in done if r["kernel"] == kernel], key=lambda r: r["wall_s"])
-        ax.loglog([r["wall_s"] for r in rs], [max(r["error"], 1e-6) for r in rs], marker + "-", label=kernel)
+        if not rs:
+            continue
+        label = "free surface (quintic)" if kernel == "freesurface" else kernel
+        ax.loglog([r["wall_s"] for r in rs], [max(r["error"], 1e-6) for r in rs], marker + "-", label=label)
         for r in rs:
             ax.annotate(str(r["n"]), (r["wall_s"], max(r["error"], 1e-6)), fontsize=7, xytext=(3, 3),
                         textcoords="offset points")

@@ -562,11 +562,10 @@ void Solver::computeNumberDensity() {
   for (size_t i = 0; i < ps_.nFluid; ++i) {
     double sum = w0;
     for (uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) sum += pairs_.W[k];
-    if (freeSurface) {
-      fill_[i] = sum / sigma0_;
-    } else ps_.sigma[i] = sum;
+    if (freeSurface) fill_[i] = sum / sigma0_;
+    else ps_.sigma[i] = sum;
+    ps_.rho[i] = ps_.m[i] * ps_.sigma[i];
   }
-  for (size_t i = 0; i < ps_.nFluid; ++i) ps_.rho[i] = ps_.m[i] * ps_.sigma[i];
 }
 
 // Tait equation of state per phase, paper eq. 7 in the form p = P0((rho/rho0)^gamma - 1) + b

@@ -35,15 +35,6 @@ int deepestWall(const std::vector<Wall>& walls, const Vec2& p) {
   return k >= 0 && walls[k].height(p) < 0.0 ? k : -1;
 }
 
-namespace {
-// The distance from a to b along wall w (around the loop on a closed surface).
-double alongWall(const Wall& w, double a, double b) {
-  const double d = std::abs(a - b);
-  return w.surface.isHalfPlane() ? d : std::min(d, w.surface.length() - d);
-}
-
-}  // namespace
-
 std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& scene,
                                           const std::vector<Wall>& walls, std::vector<FirstLayer>* layers) {
   const double dx = scene.dx, band = kernelSupportInH(scene.kernel) * scene.h();
@@ -281,6 +272,12 @@ double Wetting::lineCapillaryNumber() const {
 }
 
 namespace {
+// The distance from a to b along wall w (around the loop on a closed surface).
+double alongWall(const Wall& w, double a, double b) {
+  const double d = std::abs(a - b);
+  return w.surface.isHalfPlane() ? d : std::min(d, w.surface.length() - d);
+}
+
 // The contact line on wall k nearest to s along the wall, or nullptr.
 const ContactLine* nearestLine(const std::vector<ContactLine>& lines, const std::vector<Wall>& walls, int k, double s) {
   const ContactLine* best = nullptr;
