@@ -603,8 +603,7 @@ void Solver::computeSurfaceTension() {
     freeSurfaceNormals(pairs_, kernel_.h(), ps_.nFluid, fill_, kFreeSurfaceFillCut, ps_);
     if (corrected) wetting_.correctNormals(ps_);
     for (size_t g = 0; g < ps_.nGhost; ++g) ps_.gradC[base + g] = ps_.ghosts[g].velocity(ps_.gradC[ps_.ghosts[g].source]);
-    interfaceParticles_ =
-        freeSurfaceForces(pairs_, scene_.surfaceTension.alpha / freeSurfaceBand_, scene_.dx, ps_, curvature_, surfaceForce_);
+    interfaceParticles_ = freeSurfaceForces(pairs_, scene_.surfaceTension.alpha / freeSurfaceBand_, scene_.dx, ps_.nFluid, ps_, surfaceForce_);
     return;
   }
   const size_t rows = ps_.nFluid + (wallRows ? ps_.nWall : 0);

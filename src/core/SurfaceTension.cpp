@@ -44,38 +44,28 @@ double freeSurfaceBand(const Kernel& kernel, double dx, double sigma0, double fi
   return band;
 }
 
-size_t freeSurfaceForces(const PairList& pairs, double alpha, double dx, const ParticleSet& ps,
-                         std::vector<double>& kappa, std::vector<Vec2>& force) {
-  const size_t nRows = ps.nFluid;
+size_t freeSurfaceForces(const PairList& pairs, double alpha, double dx, size_t nRows, const ParticleSet& ps,
+                         std::vector<Vec2>& force) {
   force.assign(nRows, Vec2::Zero());
-  kappa.assign(ps.size(), 0.0);
-  auto surface = [&](int32_t j) { return ps.phase[j] == kLiquid && (ps.gradC[j].x() != 0.0 || ps.gradC[j].y() != 0.0); };
   size_t count = 0;
 #pragma omp parallel for schedule(dynamic, 128) reduction(+ : count)
   for (size_t i = 0; i < nRows; ++i) {
-    if (!surface(static_cast<int32_t>(i))) continue;
+    const Vec2 gi = ps.gradC[i];
+    if (gi.x() == 0.0 && gi.y() == 0.0) continue;
     ++count;
-    const Vec2 ni = ps.gradC[i].normalized(), ti(-ni.y(), ni.x());
+    const Vec2 ni = gi.normalized(), ti(-ni.y(), ni.x());
     double num = 0.0, den = 0.0;
     for (uint32_t n = pairs.start[i]; n < pairs.start[i + 1]; ++n) {
       const int32_t j = pairs.j[n];
-      if (!surface(j)) continue;
+      const Vec2 gj = ps.gradC[j];
+      if (ps.phase[j] != kLiquid || (gj.x() == 0.0 && gj.y() == 0.0)) continue;
       const double w = -pairs.Fr[n] / ps.sigma[j];  // V_j |dW/dr| / r >= 0
       const double along = (ps.r[j] - ps.r[i]).dot(ti);
-      num += w * (ps.gradC[j].normalized() - ni).dot(ti) * along;
+      num += w * (gj.normalized() - ni).dot(ti) * along;
       den += w * along * along;
     }
-    kappa[i] = den > 0.0 ? std::clamp(num / den, -1.0 / dx, 1.0 / dx) : 0.0;
-  }
-  for (size_t g = 0; g < ps.nGhost; ++g) kappa[ps.ghostBegin() + g] = kappa[ps.ghosts[g].source];
-#pragma omp parallel for schedule(dynamic, 128)
-  for (size_t i = 0; i < nRows; ++i) {
-    if (!surface(static_cast<int32_t>(i))) continue;
-    double sumW = 0.0, sumK = 0.0;
-    for (uint32_t n = pairs.start[i]; n < pairs.start[i + 1]; ++n)
-      if (surface(pairs.j[n])) sumW += pairs.W[n], sumK += pairs.W[n] * kappa[pairs.j[n]];
-    const double k = sumW > 0.0 ? 0.5 * (kappa[i] + sumK / sumW) : kappa[i];
-    force[i] = -alpha * k * ps.gradC[i] / ps.sigma[i];
+    const double kappa = den > 0.0 ? std::clamp(num / den, -1.0 / dx, 1.0 / dx) : 0.0;
+    force[i] = -alpha * kappa * gi / ps.sigma[i];
   }
   return count;
 }

@@ -171,8 +171,7 @@ private:
   long pairListBuilds_ = 0;
   std::vector<Vec2> rAtBuild_;       // fluid positions at the last pair-list build
   std::vector<double> fill_;           // gas: none - per fluid particle sum_j W_ij / sigma0
-  std::vector<Vec2> surfaceForce_, gradSigma_;
-  std::vector<double> curvature_;  // gas: none - per particle (freeSurfaceForces)     // gas: none - per fluid particle, the CSF force
+  std::vector<Vec2> surfaceForce_, gradSigma_;     // gas: none - per fluid particle, the CSF force
   std::vector<double> invS2_, pTerm_, tensile_;  // per particle 1/sigma^2, p/sigma^2 (force pass scratch)
   // Per wall particle (index - nFluid): the tangent of the wall side it lies deepest behind.
   std::vector<Vec2> wallTangent_;

@@ -48,16 +48,12 @@ double freeSurfaceBand(const Kernel& kernel, double dx, double sigma0, double fi
 // freeSurfaceForces (after any eq. 12 correction of the normals, and with the ghosts' gradC
 // set): the curvature kappa_i = div n along the surface, the least-squares slope of n . t_i
 // over the neighbours with a normal (weights V_j |F_ij| / r_ij, t_i the tangent) - a fit along
-// the band needs no correction for its missing support - clamped to |kappa| <= 1 / dx (kappa:
-// per particle, ghosts from their sources); then smoothed, kappa'_i = (kappa_i + <kappa>_i) / 2,
-// <kappa>_i the W-weighted mean over those neighbours (without it the particle-scale noise of
-// the fit drives the surface at finer resolutions: relax60 over-spreads to 43 degrees at 0.5/45
-// and blows up at 0.5/65; bench/RESULTS.md); and the force on each particle, volume 1 / sigma_i
-// (the CSF force alpha kappa delta n),
-//   f_i = -alpha' kappa'_i gradC_i / sigma_i,   alpha' = alpha / freeSurfaceBand (the argument),
+// the band needs no correction for its missing support - clamped to |kappa| <= 1 / dx, and
+// the force on each particle, volume 1 / sigma_i (the CSF force alpha kappa delta n),
+//   f_i = -alpha' kappa_i gradC_i / sigma_i,   alpha' = alpha / freeSurfaceBand (the argument),
 // so that a flat surface's band carries exactly alpha. Returns the number of surface particles.
-size_t freeSurfaceForces(const PairList& pairs, double alpha, double dx, const ParticleSet& ps,
-                         std::vector<double>& kappa, std::vector<Vec2>& force);
+size_t freeSurfaceForces(const PairList& pairs, double alpha, double dx, size_t nRows, const ParticleSet& ps,
+                         std::vector<Vec2>& force);
 
 // Pi from a colour gradient and a unit normal (eq. 9): alpha |gradC| (I/d - n n).
 inline Sym2 surfaceStress(double alpha, double gradCNorm, const Vec2& n) {
