@@ -97,8 +97,8 @@ for ax, (case, label) in zip(axes, CASES):
         rs = sorted([r for r in done if r["kernel"] == kernel], key=lambda r: r["wall_s"])
         if not rs:
             continue
-        label = "free surface (quintic)" if kernel == "freesurface" else kernel
-        ax.loglog([r["wall_s"] for r in rs], [max(r["error"], 1e-6) for r in rs], marker + "-", label=label)
+        series = "free surface (quintic)" if kernel == "freesurface" else kernel
+        ax.loglog([r["wall_s"] for r in rs], [max(r["error"], 1e-6) for r in rs], marker + "-", label=series)
         for r in rs:
             ax.annotate(str(r["n"]), (r["wall_s"], max(r["error"], 1e-6)), fontsize=7, xytext=(3, 3),
                         textcoords="offset points")

@@ -774,9 +774,15 @@ Scene loadSceneFile(const std::string& path, const Overrides& overrides) {
 }
 
 std::string backgroundNote(const Scene& scene) {
-  if (scene.freeSurface && scene.liquidBackgroundDropped > 0.0)
-    return "gas: none: phases.liquid.background = " + num(scene.liquidBackgroundDropped) +
-           " is not used (a free surface is at p = 0)";
+  if (scene.freeSurface) {
+    std::string note =
+        "gas: none (the free-surface liquid) is experimental: it meets the two-phase results for drops at rest or "
+        "relaxing on a wall at coarse resolution (relax60 at 0.5/30); finer ones over-spread or blow up, and so do "
+        "impacts (bench/RESULTS.md, free-surface liquid)";
+    if (scene.liquidBackgroundDropped > 0.0)
+      note += "; phases.liquid.background = " + num(scene.liquidBackgroundDropped) + " is not used (a free surface is at p = 0)";
+    return note;
+  }
   if (!scene.surfaceTension.on || scene.freeSurface) return "";
   const double scale = scene.surfaceTension.alpha / scene.h();
   for (int ph : {kLiquid, kGas}) {

@@ -252,7 +252,8 @@ std::pair<std::string, std::string> parseOverride(const std::string& item);
 Scene loadSceneText(const std::string& yamlText, const Overrides& overrides = {});
 Scene loadSceneFile(const std::string& path, const Overrides& overrides = {});
 
-// "" or a one-line note: a fluid's background pressure below the surface-stress scale
+// "" or a one-line note: with gas: none, that the free surface is experimental (and the
+// liquid's background pressure unused); otherwise a fluid's background pressure below the surface-stress scale
 // alpha / h. There the interface opens (liquid interface particles fall to rho/rho0 ~ 0.86,
 // spurious currents grow tenfold, the Laplace jump weakens: bench/RESULTS.md, the rod study),
 // worse with every refinement at a fixed background; 1.5 alpha / h or more closes it.
