@@ -12,7 +12,12 @@
 # (about three particle spacings of travel at 1 m/s).
 name: impact_glycerin
 domain: {xmin: 0, xmax: 7.35e-3, ymin: 0, ymax: 4.9e-3}
-resolution: {dx: 1.225e-3/20, kernel: quintic, h_over_dx: 1.0}
+# The run is marginal at this resolution: with the default re-sort every 100 steps a gas
+# particle trapped at the wall under the advancing line is pushed through the floor at 0.77 ms
+# (2026-12-17, commits 19735eb..); re-sorting every 25 steps (the order of the sums, round-off
+# only) it runs to the end: max D/D0 1.959 at 6.02 ms (eq. 15: 1.170 / 2.140), no wall
+# penetration (bench/RESULTS.md, free-surface liquid).
+resolution: {dx: 1.225e-3/20, kernel: quintic, h_over_dx: 1.0, sort_interval: 25}
 boundaries: {left: symmetry, right: free_slip, bottom: no_slip, top: free_slip}
 phases:
   liquid: {rho0: 1220, mu: 0.116, gamma: 7, c0: 20, background: 5000}
