@@ -59,7 +59,7 @@ Solver::Solver(const Scene& scene)
   if (scene_.freeSurface) freeSurfaceBand_ = freeSurfaceBand(kernel_, scene_.dx, sigma0_, kFreeSurfaceFillCut);
   fillLattice();
   evaluateForces();
-  dt_ = chooseTimeStep();
+  dt_ = dtInitial_ = chooseTimeStep();
   if (scene_.velocityField.on && scene_.velocityField.atTime <= 0.0) {
     setVelocity([&](const Vec2& r, int ph) { return ph == kLiquid ? scene_.velocityField(r) : Vec2(Vec2::Zero()); });
     velocityFieldApplied_ = true;
@@ -279,6 +279,14 @@ void Solver::step() {
   ++steps_;
   lap(timings_.integrate);
   dt_ = chooseTimeStep();
+  if (dt_ < kDtCollapse * dtInitial_) {
+    // The adaptive limits follow the fastest particle: a step a million times below the
+    // first one means the velocities or forces ran away (positions may still be finite).
+    std::ostringstream msg;
+    msg << "blow-up at step " << steps_ << ", t = " << time_ << ": the time step fell to " << dt_ << ", below "
+        << kDtCollapse << " of the first one (" << dtInitial_ << "; limited by " << dtLimitName(dtLimit_) << ")";
+    throw BlowUpError(msg.str());
+  }
   lap(timings_.dt);
   const VelocityField& field = scene_.velocityField;
   if (field.on && !velocityFieldApplied_ && time_ >= field.atTime) {

@@ -83,4 +83,17 @@ TEST(Boundaries, BlowUpIsDetectedWithStepAndParticle) {
   }
 }
 
+TEST(Boundaries, ACollapsedTimeStepIsABlowUp) {
+  // A run-away velocity drives the acoustic limit 0.25 h / (c + |v|) far down: the run must
+  // stop with a message, not crawl on at ever smaller steps.
+  Solver s(loadSceneText(dropInBox("0", "symmetry")));
+  s.setVelocity([](const Vec2&, int) { return Vec2(0.0, -1e9); });
+  try {
+    s.step();
+    FAIL() << "no blow-up detected";
+  } catch (const BlowUpError& e) {
+    EXPECT_NE(std::string(e.what()).find("the time step fell to"), std::string::npos) << e.what();
+  }
+}
+
 }  // namespace

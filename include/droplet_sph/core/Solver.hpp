@@ -15,7 +15,10 @@
 
 namespace droplet_sph {
 
-// A blown-up run: NaN/Inf in a field or a particle that left the domain.
+// A blown-up run: NaN/Inf in a field, a particle that left the domain, or a time step
+// collapsed below kDtCollapse of the first one (the velocities or forces ran away).
+constexpr double kDtCollapse = 1e-6;
+// Thrown by Solver::step for any of them.
 struct BlowUpError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
@@ -184,6 +187,7 @@ private:
   double time_ = 0.0;
   long steps_ = 0;
   double dt_ = 0.0;
+  double dtInitial_ = 0.0;  // the first step's (before any velocity field): step() stops below kDtCollapse of it
   DtLimit dtLimit_ = DtLimit::Fixed;
   int wallLayers_ = 0;
   Vec2 gridLo_, gridHi_;
