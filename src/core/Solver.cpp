@@ -19,7 +19,7 @@ const char* dtLimitName(DtLimit l) {
     case DtLimit::Acoustic: return "acoustic (0.25 h/(c+|v|max))";
     case DtLimit::Viscous: return "viscous (0.125 rho h^2/eta)";
     case DtLimit::BodyForce: return "body force (0.25 sqrt(h/|g|))";
-    case DtLimit::Capillary: return "capillary (0.25 sqrt(rho_min h^3/(2 pi alpha)))";
+    case DtLimit::Capillary: return "capillary (0.25 sqrt(rho h^3/(2 pi alpha)), rho the gas's, or half the liquid's at a free surface)";
   }
   return "?";
 }
@@ -366,9 +366,8 @@ void Solver::advanceNumberDensity(double dt) {
     }
     gradSigma_[i] = std::abs(B.determinant()) > 1e-12 * B.squaredNorm() ? Vec2(B.inverse() * d) : Vec2(Vec2::Zero());
   }
-  for (size_t g = 0; g < ps_.nGhost; ++g)
-    gradSigma_[ps_.ghostBegin() + g] = ps_.ghosts[g].velocity(gradSigma_[ps_.ghosts[g].source]);
-  std::vector<double>& rate = invS2_;  // scratch: the force pass refills it
+  ps_.mirrorVectorToGhosts(gradSigma_);
+  std::vector<double>& rate = sigmaRate_;
   rate.resize(nF);
 #pragma omp parallel for schedule(static)
   for (size_t i = 0; i < nF; ++i) {
@@ -531,17 +530,13 @@ void Solver::selectGhosts() {
 }
 
 void Solver::updateGhosts() {
-  const size_t base = ps_.ghostBegin();
-  for (size_t g = 0; g < ps_.nGhost; ++g) {
-    const GhostMap& map = ps_.ghosts[g];
-    const size_t k = base + g, src = map.source;
-    ps_.r[k] = map.position(ps_.r[src]);
-    ps_.v[k] = map.velocity(ps_.v[src]);
-    ps_.m[k] = ps_.m[src];
-    ps_.phase[k] = ps_.phase[src];
-    ps_.colour[k] = ps_.phase[src];
-    ps_.id[k] = ps_.id[src];
-  }
+  ps_.mapToGhosts(ps_.r, [](const GhostMap& map, const Vec2& r) { return map.position(r); });
+  ps_.mirrorVectorToGhosts(ps_.v);
+  ps_.copyToGhosts(ps_.m);
+  ps_.copyToGhosts(ps_.phase);
+  ps_.copyToGhosts(ps_.id);
+  // A ghost is an image of a fluid particle, whose colour is its phase.
+  std::copy(ps_.phase.begin() + ps_.ghostBegin(), ps_.phase.end(), ps_.colour.begin() + ps_.ghostBegin());
 }
 
 void Solver::findNeighbours() {
@@ -587,14 +582,9 @@ void Solver::computePressure() {
 }
 
 void Solver::copyToGhosts() {
-  const size_t base = ps_.ghostBegin();
-#pragma omp parallel for schedule(static)
-  for (size_t g = 0; g < ps_.nGhost; ++g) {
-    const size_t k = base + g, src = ps_.ghosts[g].source;
-    ps_.sigma[k] = ps_.sigma[src];
-    ps_.rho[k] = ps_.rho[src];
-    ps_.p[k] = ps_.p[src];
-  }
+  ps_.copyToGhosts(ps_.sigma);
+  ps_.copyToGhosts(ps_.rho);
+  ps_.copyToGhosts(ps_.p);
 }
 
 void Solver::computeSurfaceTension() {
@@ -606,23 +596,18 @@ void Solver::computeSurfaceTension() {
   // At a free surface the walls carry none (their colours only say where the outside is).
   const bool wallRows = wp.model == WettingProps::Model::ThreePhase ||
                         (corrected && wp.wallStress == WettingProps::WallStress::Colour);
-  const size_t base = ps_.ghostBegin();
   if (scene_.freeSurface) {
     freeSurfaceNormals(pairs_, kernel_.h(), ps_.nFluid, fill_, kFreeSurfaceFillCut, ps_);
     if (corrected) wetting_.correctNormals(ps_);
-    for (size_t g = 0; g < ps_.nGhost; ++g) ps_.gradC[base + g] = ps_.ghosts[g].velocity(ps_.gradC[ps_.ghosts[g].source]);
+    ps_.mirrorVectorToGhosts(ps_.gradC);
     interfaceParticles_ = freeSurfaceForces(pairs_, scene_.surfaceTension.alpha / freeSurfaceBand_, scene_.dx, ps_.nFluid, ps_, surfaceForce_);
     return;
   }
   const size_t rows = ps_.nFluid + (wallRows ? ps_.nWall : 0);
   interfaceParticles_ = computeSurfaceStress(pairs_, alpha_, kernel_.h(), rows, ps_);
   if (corrected) wetting_.correctNormals(ps_);
-#pragma omp parallel for schedule(static)
-  for (size_t g = 0; g < ps_.nGhost; ++g) {
-    const GhostMap& map = ps_.ghosts[g];
-    ps_.Pi[base + g] = map.tensor(ps_.Pi[map.source]);
-    ps_.hasPi[base + g] = ps_.hasPi[map.source];
-  }
+  ps_.mapToGhosts(ps_.Pi, [](const GhostMap& map, const Sym2& t) { return map.tensor(t); });
+  ps_.copyToGhosts(ps_.hasPi);
 }
 
 // Generalized wall boundary condition (Adami, Hu & Adams 2012), fixed walls (a_w = 0):
@@ -685,18 +670,19 @@ void Solver::computeAccelerations() {
     invS2_[k] = 1.0 / (ps_.sigma[k] * ps_.sigma[k]);
     pTerm_[k] = ps_.p[k] * invS2_[k];
   }
-  // A free surface has no background pressure to keep the liquid in compression: where p < 0
-  // the pairs take Monaghan's (2000) artificial stress against the tensile instability,
+  // A free surface has no background pressure to keep the liquid in compression. Against the
+  // tensile instability where p < 0: Sun et al.'s (2018) control (below) and Monaghan's (2000)
+  // artificial stress on the pairs,
   //   + (R_i + R_j) f_ij^4,  R = eps |p| / sigma^2 where p < 0 (eps = 0.2), f_ij = W_ij / W(dx).
-  const bool artificialStress = scene_.freeSurface;
-  if (artificialStress) {
+  const bool freeSurface = scene_.freeSurface;
+  if (freeSurface) {
     tensile_.resize(n);
 #pragma omp parallel for schedule(static)
     for (size_t k = 0; k < n; ++k) tensile_[k] = ps_.p[k] < 0.0 ? -kArtificialStress * pTerm_[k] : 0.0;
   }
-  const double invWdx = 1.0 / kernel_.W(scene_.dx);
-  const double* __restrict tensile = artificialStress ? tensile_.data() : nullptr;
-  const double* __restrict pairW = pairs_.W.data();
+  const double invWdx = freeSurface ? 1.0 / kernel_.W(scene_.dx) : 0.0;
+  const double* __restrict tensile = freeSurface ? tensile_.data() : nullptr;
+  const double* __restrict pairW = freeSurface ? pairs_.W.data() : nullptr;
   // The pair viscosity by phases: the harmonic mean of two fluids; a wall pair the fluid's own.
   double etaPair[kNumPhases][kNumPhases];
   for (int a = 0; a < kNumPhases; ++a)
@@ -716,8 +702,7 @@ void Solver::computeAccelerations() {
   const uint8_t* __restrict hasPi = ps_.hasPi.data();
   const Sym2* __restrict Pi = ps_.Pi.data();
   // A free surface's CSF force (freeSurfaceForces); the stress pairs are then all zero.
-  const Vec2* __restrict csf = scene_.freeSurface && surfaceTension ? surfaceForce_.data() : nullptr;
-  const bool tic = scene_.freeSurface;
+  const Vec2* __restrict csf = freeSurface && surfaceTension ? surfaceForce_.data() : nullptr;
   const double* __restrict fillI = fill_.data();
 // Dynamic: interface rows cost more, and they sit together in the cell-sorted order.
 #pragma omp parallel for schedule(dynamic, 128)
@@ -725,7 +710,7 @@ void Solver::computeAccelerations() {
     const double invS2i = invS2[i];
     // Tensile-instability control (Sun et al. 2018) at a free surface: a particle under
     // tension inside the liquid takes p_j - p_i in place of p_i + p_j.
-    const double pTermI = tic && pTerm[i] < 0.0 && fillI[i] >= kFreeSurfaceFillCut ? -pTerm[i] : pTerm[i];
+    const double pTermI = freeSurface && pTerm[i] < 0.0 && fillI[i] >= kFreeSurfaceFillCut ? -pTerm[i] : pTerm[i];
     const double* etaI = etaPair[phase[i]];
     const Vec2 ri = r[i], vi = v[i];
     const bool piI = surfaceTension && hasPi[i];

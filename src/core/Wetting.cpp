@@ -448,24 +448,6 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
   // Per line Young's force and the interface's traction on the wall there (S_l).
   std::vector<Vec2> young(nl), traction(nl, Vec2::Zero());
   for (size_t l = 0; l < nl; ++l) young[l] = alpha * std::cos(lineTheta_[l]) * lines_[l].towardGas;
-  // At a free surface the CSF force (freeSurfaceForces) has no stress pairs with the walls and
-  // leaves out the interface's own pull at its end, alpha t along the interface; its part along
-  // the wall, -alpha cos(theta_act) t_gas, goes in beside Young's force (the contact-line force
-  // of Huber et al. 2016): alpha (cos theta_l - cos theta_act) t_gas. theta_act from the liquid's
-  // normals within a kernel support of x_l (n = n_wall cos theta + t_gas sin theta), weighted by
-  // W(|r_i - x_l|) |gradC_i|.
-  if (scene_.freeSurface)
-    for (size_t l = 0; l < nl; ++l) {
-      Vec2 n = Vec2::Zero();
-      auto add = [&](size_t i) {
-        const double d2 = (ps.r[i] - lines_[l].point).squaredNorm();
-        if (ps.phase[i] == kLiquid && d2 < support2) n += kernel.W(std::sqrt(d2)) * ps.gradC[i];
-      };
-      for (size_t i = 0; i < ps.nFluid; ++i) add(i);
-      for (size_t i = ps.ghostBegin(); i < ps.size(); ++i) add(i);
-      const double cosAct = n.squaredNorm() > 0.0 ? n.normalized().dot(lines_[l].wallNormal) : std::cos(lineTheta_[l]);
-      young[l] = alpha * (std::cos(lineTheta_[l]) - cosAct) * lines_[l].towardGas;
-    }
   Vec2 total = Vec2::Zero();
   for (size_t i = 0; i < ps.nFluid; ++i) {
     const Vec2& t = wallTangential[i];
@@ -479,21 +461,40 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
       total -= t;
     }
   }
-  // Per line the normalisations sum_j m_j W_j and sum_j V_j W_j (W_j = W(|r_j - x_l|),
-  // V_j = m_j / rho0 of j's phase), ghosts included.
-  auto volume = [&](size_t i) { return ps.m[i] / scene_.phases[ps.phase[i]].rho0; };
-  std::vector<double> massW(nl, 0.0), volumeW(nl, 0.0);
-  auto visit = [&](size_t i) {
+  // Each line within a kernel support of particle i, with W(|r_i - x_l|).
+  auto nearLines = [&](size_t i, auto&& f) {
     for (size_t l = 0; l < nl; ++l) {
       const double d2 = (ps.r[i] - lines_[l].point).squaredNorm();
-      if (d2 >= support2) continue;
-      const double W = kernel.W(std::sqrt(d2));
+      if (d2 < support2) f(l, kernel.W(std::sqrt(d2)));
+    }
+  };
+  // Per line the normalisations sum_j m_j W_j and sum_j V_j W_j (V_j = m_j / rho0 of j's
+  // phase) and, at a free surface, the liquid's normals sum_j W_j gradC_j; ghosts included.
+  auto volume = [&](size_t i) { return ps.m[i] / scene_.phases[ps.phase[i]].rho0; };
+  std::vector<double> massW(nl, 0.0), volumeW(nl, 0.0);
+  std::vector<Vec2> normalW(nl, Vec2::Zero());
+  const bool freeSurface = scene_.freeSurface;
+  auto visit = [&](size_t i) {
+    nearLines(i, [&](size_t l, double W) {
       massW[l] += ps.m[i] * W;
       volumeW[l] += volume(i) * W;
-    }
+      if (freeSurface && ps.phase[i] == kLiquid) normalW[l] += W * ps.gradC[i];
+    });
   };
   for (size_t i = 0; i < ps.nFluid; ++i) visit(i);
   for (size_t i = ps.ghostBegin(); i < ps.size(); ++i) visit(i);
+  // At a free surface the CSF force (freeSurfaceForces) has no stress pairs with the walls and
+  // leaves out the interface's own pull at its end, alpha t along the interface; its part along
+  // the wall, -alpha cos(theta_act) t_gas, goes in beside Young's force (the contact-line force
+  // of Huber et al. 2016): alpha (cos theta_l - cos theta_act) t_gas, theta_act from the
+  // liquid's normals within a kernel support of x_l (n = n_wall cos theta + t_gas sin theta),
+  // weighted by W(|r_i - x_l|) |gradC_i|.
+  if (freeSurface)
+    for (size_t l = 0; l < nl; ++l) {
+      const Vec2& n = normalW[l];
+      const double cosAct = n.squaredNorm() > 0.0 ? n.normalized().dot(lines_[l].wallNormal) : std::cos(lineTheta_[l]);
+      young[l] = alpha * (std::cos(lineTheta_[l]) - cosAct) * lines_[l].towardGas;
+    }
   // Young's force as an acceleration, the traction as a force density: both depend only on
   // the distance to the line's point.
   std::vector<Vec2> accel(nl, Vec2::Zero()), tractionPerVolume(nl, Vec2::Zero());
@@ -503,10 +504,7 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
   }
   for (size_t i = 0; i < ps.nFluid; ++i) {
     Vec2 f = Vec2::Zero();
-    for (size_t l = 0; l < nl; ++l) {
-      const double d2 = (ps.r[i] - lines_[l].point).squaredNorm();
-      if (d2 < support2) f += kernel.W(std::sqrt(d2)) * (ps.m[i] * accel[l] - volume(i) * tractionPerVolume[l]);
-    }
+    nearLines(i, [&](size_t l, double W) { f += W * (ps.m[i] * accel[l] - volume(i) * tractionPerVolume[l]); });
     ps.a[i] += f / ps.m[i];
     total += f;
   }

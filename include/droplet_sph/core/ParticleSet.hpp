@@ -57,6 +57,22 @@ struct ParticleSet {
 
   // Resize every array to n entries (new entries default-initialised).
   void resize(size_t n);
+
+  // A per-particle field on the ghosts: each ghost's entry from its source's, as is (a scalar)
+  // or through its map (map(ghost, value): a vector's or a tensor's mirror image).
+  template <class T, class Map>
+  void mapToGhosts(std::vector<T>& field, Map map) const {
+    const size_t base = ghostBegin();
+    for (size_t g = 0; g < nGhost; ++g) field[base + g] = map(ghosts[g], field[ghosts[g].source]);
+  }
+  template <class T>
+  void copyToGhosts(std::vector<T>& field) const {
+    mapToGhosts(field, [](const GhostMap&, const T& x) { return x; });
+  }
+  template <class T>
+  void mirrorVectorToGhosts(std::vector<T>& field) const {
+    mapToGhosts(field, [](const GhostMap& m, const T& x) { return m.velocity(x); });
+  }
 };
 
 }  // namespace droplet_sph

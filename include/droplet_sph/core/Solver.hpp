@@ -174,8 +174,12 @@ private:
   long pairListBuilds_ = 0;
   std::vector<Vec2> rAtBuild_;       // fluid positions at the last pair-list build
   std::vector<double> fill_;           // gas: none - per fluid particle sum_j W_ij / sigma0
-  std::vector<Vec2> surfaceForce_, gradSigma_;     // gas: none - per fluid particle, the CSF force
-  std::vector<double> invS2_, pTerm_, tensile_;  // per particle 1/sigma^2, p/sigma^2 (force pass scratch)
+  // gas: none - per fluid particle the CSF force, and per particle grad sigma and d sigma / dt
+  // (advanceNumberDensity)
+  std::vector<Vec2> surfaceForce_, gradSigma_;
+  std::vector<double> sigmaRate_;
+  // Force pass scratch, per particle: 1/sigma^2, p/sigma^2 and Monaghan's R (gas: none).
+  std::vector<double> invS2_, pTerm_, tensile_;
   // Per wall particle (index - nFluid): the tangent of the wall side it lies deepest behind.
   std::vector<Vec2> wallTangent_;
   // Closure line_force, per fluid particle: the wall-parallel part of the surface-stress force
