@@ -14,6 +14,26 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+# Nothing here reads errno after a math call: without this each std::sqrt carries a branch to
+# the library for errno, and the loops over pairs cannot be vectorised. The same bits.
+add_compile_options(-fno-math-errno)
+# AVX2 (4 doubles a vector instead of SSE2's 2) where the build machine has it: "auto" (the
+# default) asks the CPU, ON / OFF force it. -mavx2 without -mfma: the compiler fuses no
+# multiply-add, so the results are the same bits as without (issue 16, bench/RESULTS.md).
+set(DROPLET_SPH_AVX2 auto CACHE STRING "Build for AVX2: auto (when this machine has it), ON, OFF")
+if(DROPLET_SPH_AVX2 STREQUAL "auto")
+  include(CheckCXXSourceRuns)
+  set(CMAKE_REQUIRED_FLAGS -mavx2)
+  check_cxx_source_runs("int main() { return __builtin_cpu_supports(\"avx2\") ? 0 : 1; }" DROPLET_SPH_HOST_AVX2)
+  unset(CMAKE_REQUIRED_FLAGS)
+  set(DROPLET_SPH_USE_AVX2 ${DROPLET_SPH_HOST_AVX2})
+else()
+  set(DROPLET_SPH_USE_AVX2 ${DROPLET_SPH_AVX2})
+endif()
+if(DROPLET_SPH_USE_AVX2)
+  add_compile_options(-mavx2)
+endif()
+message(STATUS "droplet_sph: AVX2 ${DROPLET_SPH_USE_AVX2}")
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(HDF5 REQUIRED COMPONENTS C)

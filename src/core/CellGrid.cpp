@@ -61,33 +61,52 @@ void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
     // Dynamic: rows differ in cost (wall rows see only fluid), and a static split of the
     // cell-sorted rows gives one thread the drop and the other the gas (measured: 1.1x
     // instead of 1.8x on two threads).
-#pragma omp parallel for schedule(dynamic, 128)
-    for (long i = 0; i < nRows; ++i) {
-      // Per-row copies of the pointers and constants: read through the shared ones, the loop
-      // reloaded them after every store (12% of its time).
-      const int32_t* __restrict nb = nb0;
-      const int32_t* __restrict twin = mirror0;
-      const Vec2* __restrict pos = pos0;
-      double* __restrict wOut = w0;
-      double* __restrict frOut = fr0;
+#pragma omp parallel
+    {
+      // A row in blocks: gather the pairs it evaluates, evaluate them in a loop without
+      // branches or indirection (the compiler vectorises it), scatter the values to both
+      // entries of each pair.
+      constexpr int kBlock = 64;
+      alignas(64) double d2b[kBlock], wb[kBlock], frb[kBlock];
+      uint32_t kb[kBlock];
       const double cn = norm, cg = gradNorm, ci = invH, cs2 = s2;
-      const double xi = pos[i].x(), yi = pos[i].y();
-      for (uint32_t k = row0[i]; k < row0[i + 1]; ++k) {
-        const int32_t m = twin[k];
-        if (m >= 0 && nb[k] < i) continue;  // the row of nb[k] (< i) writes this entry
-        const double ddx = xi - pos[nb[k]].x(), ddy = yi - pos[nb[k]].y();
-        const double d2 = ddx * ddx + ddy * ddy;
-        const double d = std::sqrt(d2);
-        double w, dw;
-        shape(d * ci, w, dw);
-        // The shape is 0 beyond the support anyway; the mask makes "in the support" mean
-        // exactly |r_ij|^2 < support2, and as a factor rather than a branch it costs nothing
-        // when the skin pairs come in no predictable order (a disordered state: 0.6 -> 0.9
-        // ms a step with the branch).
-        const double in = d2 < cs2 ? 1.0 : 0.0;
-        wOut[k] = in * (cn * w);
-        frOut[k] = in * (cg * dw / d);
-        if (m >= 0) wOut[m] = wOut[k], frOut[m] = frOut[k];
+#pragma omp for schedule(dynamic, 128)
+      for (long i = 0; i < nRows; ++i) {
+        // Per-row copies of the pointers: read through the shared ones, the loop reloaded
+        // them after every store (12% of its time).
+        const int32_t* __restrict nb = nb0;
+        const int32_t* __restrict twin = mirror0;
+        const Vec2* __restrict pos = pos0;
+        double* __restrict wOut = w0;
+        double* __restrict frOut = fr0;
+        const double xi = pos[i].x(), yi = pos[i].y();
+        uint32_t k = row0[i];
+        const uint32_t end = row0[i + 1];
+        while (k < end) {
+          int n = 0;
+          for (; k < end && n < kBlock; ++k) {
+            if (twin[k] >= 0 && nb[k] < i) continue;  // the row of nb[k] (< i) writes this entry
+            const double ddx = xi - pos[nb[k]].x(), ddy = yi - pos[nb[k]].y();
+            d2b[n] = ddx * ddx + ddy * ddy;
+            kb[n++] = k;
+          }
+          for (int t = 0; t < n; ++t) {
+            const double d2 = d2b[t], d = std::sqrt(d2);
+            double w, dw;
+            shape(d * ci, w, dw);
+            // The shape is 0 beyond the support anyway; the mask makes "in the support" mean
+            // exactly |r_ij|^2 < support2.
+            const double in = d2 < cs2 ? 1.0 : 0.0;
+            wb[t] = in * (cn * w);
+            frb[t] = in * (cg * dw / d);
+          }
+          for (int t = 0; t < n; ++t) {
+            const uint32_t e = kb[t];
+            const int32_t m = twin[e];
+            wOut[e] = wb[t], frOut[e] = frb[t];
+            if (m >= 0) wOut[m] = wb[t], frOut[m] = frb[t];
+          }
+        }
       }
     }
   });

@@ -97,6 +97,33 @@ TEST(CellList, SkinPairsAreAscendingAndWeighNothing) {
   EXPECT_GT(beyond, r.size());  // the skin holds pairs: ~0.56 of the support's count
 }
 
+TEST(CellList, RefreshEvaluatesRowsLongerThanItsBlock) {
+  // PairList::refresh evaluates a row in blocks of 64 pairs and writes each pair's twin entry:
+  // rows of ~90 pairs (several blocks), every entry, both halves of each pair, must be the
+  // kernel at the pair's distance (to round-off: the same operations in another order of
+  // evaluation would still be within a few ulps).
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec2> r(2000);
+  for (auto& p : r) p = Vec2(u(rng), u(rng));
+  const Kernel k(KernelType::WendlandC2, 0.06);  // support 0.12: ~90 neighbours a row
+  CellGrid grid;
+  grid.build(r, Vec2(-0.01, -0.01), Vec2(1.01, 1.01), k.support());
+  PairListBuilder builder;
+  PairList pl;
+  builder.build(r, r.size(), grid, k, k.support(), [](size_t, int32_t) { return true; }, pl);
+  size_t longRows = 0;
+  for (size_t i = 0; i < r.size(); ++i) {
+    longRows += pl.start[i + 1] - pl.start[i] > 64;
+    for (uint32_t n = pl.start[i]; n < pl.start[i + 1]; ++n) {
+      const double d = (r[i] - r[pl.j[n]]).norm();
+      ASSERT_NEAR(pl.W[n], k.W(d), 1e-14 * k.W(0)) << "row " << i << " entry " << n;
+      ASSERT_NEAR(pl.Fr[n], k.dWdr(d) / d, 1e-14 * std::abs(k.dWdr(d) / d)) << "row " << i << " entry " << n;
+    }
+  }
+  EXPECT_GT(longRows, r.size() / 2);  // the check is not vacuous: most rows span two blocks
+}
+
 TEST(CellList, SolverPairsEqualBruteForceWithWallsAndGhosts) {
   // The flying drop after it has moved for a while: the lattice is disordered and the
   // particles were re-sorted.
