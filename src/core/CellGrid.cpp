@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <omp.h>
+
 namespace droplet_sph {
 
 void CellGrid::setBox(const Vec2& lo, const Vec2& hi, double cellSize) {
@@ -58,11 +60,20 @@ void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
   double* fr0 = Fr.data();
   const int32_t* mirror0 = mirror.data();
   kernel.withShape([&](auto shape) {
-    // Dynamic: rows differ in cost (wall rows see only fluid), and a static split of the
-    // cell-sorted rows gives one thread the drop and the other the gas (measured: 1.1x
-    // instead of 1.8x on two threads).
 #pragma omp parallel
     {
+      // Each thread one contiguous range of rows with an equal share of the entries (rows
+      // differ in cost: a wall row sees only fluid). A pair's twin entry is in a row a few
+      // cell rows on, which the same thread then mostly holds, and the force pass (static
+      // over the fluid rows) reads each row on the thread that wrote it. Interleaved chunks
+      // of rows had the threads writing and reading each other's cache lines: relax60 at
+      // 0.5/65 on 2 threads spent 1.69 s in this phase to t = 0.15 then, 0.97 s now.
+      const long nt = omp_get_num_threads(), tid = omp_get_thread_num();
+      const uint64_t total = row0[nRows];
+      auto rowAt = [&](long t) {
+        return static_cast<long>(std::lower_bound(row0, row0 + nRows, static_cast<uint32_t>(total * t / nt)) - row0);
+      };
+      const long first = rowAt(tid), last = tid + 1 == nt ? nRows : rowAt(tid + 1);
       // A row in blocks: gather the pairs it evaluates, evaluate them in a loop without
       // branches or indirection (the compiler vectorises it), scatter the values to both
       // entries of each pair.
@@ -70,8 +81,7 @@ void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
       alignas(64) double d2b[kBlock], wb[kBlock], frb[kBlock];
       uint32_t kb[kBlock];
       const double cn = norm, cg = gradNorm, ci = invH, cs2 = s2;
-#pragma omp for schedule(dynamic, 128)
-      for (long i = 0; i < nRows; ++i) {
+      for (long i = first; i < last; ++i) {
         // Per-row copies of the pointers: read through the shared ones, the loop reloaded
         // them after every store (12% of its time).
         const int32_t* __restrict nb = nb0;

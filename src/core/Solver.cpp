@@ -704,8 +704,10 @@ void Solver::computeAccelerations() {
   // A free surface's CSF force (freeSurfaceForces); the stress pairs are then all zero.
   const Vec2* __restrict csf = freeSurface && surfaceTension ? surfaceForce_.data() : nullptr;
   const double* __restrict fillI = fill_.data();
-// Dynamic: interface rows cost more, and they sit together in the cell-sorted order.
-#pragma omp parallel for schedule(dynamic, 128)
+// Static, contiguous rows: each thread reads the pair data PairList::refresh wrote on it (the
+// interface rows cost more and sit together, but a dynamic split read the other core's cache
+// lines: relax60 1.34x faster on 2 threads this way, the two-phase water impact 3% slower).
+#pragma omp parallel for schedule(static)
   for (size_t i = 0; i < ps_.nFluid; ++i) {
     const double invS2i = invS2[i];
     // Tensile-instability control (Sun et al. 2018) at a free surface: a particle under

@@ -75,7 +75,8 @@ size_t computeSurfaceStress(const PairList& pairs, const PairCoefficients& alpha
   // Below this |gradC| (in units of 1/h) the normal is undefined: skip that pair of colours.
   const double tiny = 1e-6 / h;
   size_t count = 0;
-#pragma omp parallel for schedule(dynamic, 128) reduction(+ : count)  // rows differ in cost
+  // Static, contiguous rows, like the pair refresh that wrote their pair data (see there).
+#pragma omp parallel for schedule(static) reduction(+ : count)
   for (size_t i = 0; i < nRows; ++i) {
     const int32_t k = ps.colour[i];
     Vec2 grad[kNumPhases] = {Vec2::Zero(), Vec2::Zero(), Vec2::Zero()};
