@@ -52,6 +52,7 @@ void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
   support2 = kernel.support() * kernel.support();
   if (mirror.size() != j.size()) findMirrors();  // a list filled by hand
   const long nRows = static_cast<long>(rows());
+  if (nRows == 0) return;  // no rows, no start[0] to read the entry count from
   const double norm = kernel.norm(), gradNorm = kernel.gradNorm(), invH = kernel.invH(), s2 = support2;
   const uint32_t* row0 = start.data();
   const int32_t* nb0 = j.data();
@@ -80,15 +81,15 @@ void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
       constexpr int kBlock = 64;
       alignas(64) double d2b[kBlock], wb[kBlock], frb[kBlock];
       uint32_t kb[kBlock];
+      // The thread's own copies of the pointers and constants: read through the shared
+      // (captured) ones, the loop reloaded them after every store (12% of its time).
+      const int32_t* __restrict nb = nb0;
+      const int32_t* __restrict twin = mirror0;
+      const Vec2* __restrict pos = pos0;
+      double* __restrict wOut = w0;
+      double* __restrict frOut = fr0;
       const double cn = norm, cg = gradNorm, ci = invH, cs2 = s2;
       for (long i = first; i < last; ++i) {
-        // Per-row copies of the pointers: read through the shared ones, the loop reloaded
-        // them after every store (12% of its time).
-        const int32_t* __restrict nb = nb0;
-        const int32_t* __restrict twin = mirror0;
-        const Vec2* __restrict pos = pos0;
-        double* __restrict wOut = w0;
-        double* __restrict frOut = fr0;
         const double xi = pos[i].x(), yi = pos[i].y();
         uint32_t k = row0[i];
         const uint32_t end = row0[i + 1];

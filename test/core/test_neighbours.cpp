@@ -124,6 +124,15 @@ TEST(CellList, RefreshEvaluatesRowsLongerThanItsBlock) {
   EXPECT_GT(longRows, r.size() / 2);  // the check is not vacuous: most rows span two blocks
 }
 
+TEST(CellList, RefreshOfAnEmptyListDoesNothing) {
+  // No rows (an empty start array): refresh must not read start[0] to split the work.
+  const Kernel k(KernelType::QuinticSpline, 0.01);
+  PairList pl;
+  pl.refresh({}, k);
+  EXPECT_EQ(pl.pairs(), 0u);
+  EXPECT_EQ(pl.rows(), 0u);
+}
+
 TEST(CellList, SolverPairsEqualBruteForceWithWallsAndGhosts) {
   // The flying drop after it has moved for a while: the lattice is disordered and the
   // particles were re-sorted.
