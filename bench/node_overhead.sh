@@ -33,13 +33,22 @@ for r in $(seq 1 "$ROUNDS"); do
     $( [[ ${RECORD:-1} == 1 ]] && echo record:="$PWD/$OUT/node$r/run.bag" ) \
     > "$OUT/node$r.log" 2>&1 &
   LAUNCH=$!
-  cpu=0
-  while kill -0 $LAUNCH 2>/dev/null; do  # the recorder's CPU time, read while it lives
-    pid=$(pgrep -f "rosbag/record -O $PWD/$OUT/node$r/run.bag" | head -1 || true)
-    [[ -n "$pid" ]] && c=$(awk -v tck="$(getconf CLK_TCK)" '{print ($14 + $15) / tck}' "/proc/$pid/stat" 2>/dev/null) \
-      && [[ -n "$c" ]] && cpu=$c
+  # The recorder's CPU time, read while it lives. Its pid is looked up once (a pgrep every
+  # second took ~3% of a core, this script's own load on the run it measures); then one read
+  # of /proc/PID/stat a second, without a fork but the sleep.
+  cpu=0 pid=
+  tck=$(getconf CLK_TCK)
+  while kill -0 $LAUNCH 2>/dev/null; do
+    if [[ -z $pid && ${RECORD:-1} == 1 ]]; then
+      pid=$(pgrep -f "rosbag/record -O $PWD/$OUT/node$r/run.bag" | head -1 || true)
+    fi
+    if [[ -n $pid ]] && read -r stat 2>/dev/null < "/proc/$pid/stat"; then
+      f=(${stat##*) })  # the fields after "(comm) ": state is f[0], utime f[11], stime f[12]
+      cpu=$(( f[11] + f[12] ))
+    fi
     sleep 1
   done
+  cpu=$(/usr/bin/python3 -c "print($cpu / $tck)")
   wait $LAUNCH || echo "node_overhead: roslaunch round $r exited nonzero (see $OUT/node$r.log)"
   echo "$cpu" > "$OUT/node$r/recorder_cpu_s"
 done

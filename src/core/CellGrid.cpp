@@ -32,25 +32,8 @@ void CellGrid::build(const std::vector<Vec2>& r, const Vec2& lo, const Vec2& hi,
 
 int CellGrid::cellOf(const Vec2& p) const { return cellY(p.y()) * nx_ + cellX(p.x()); }
 
-void PairList::findMirrors() {
-  const long nRows = static_cast<long>(rows());
-  mirror.resize(j.size());
-#pragma omp parallel for schedule(dynamic, 256)
-  for (long i = 0; i < nRows; ++i)
-    for (uint32_t k = start[i]; k < start[i + 1]; ++k) {
-      const int32_t other = j[k];
-      mirror[k] = -1;
-      if (other >= nRows) continue;
-      // Row `other` is ascending: look i up in it.
-      const auto first = j.begin() + start[other], last = j.begin() + start[other + 1];
-      const auto at = std::lower_bound(first, last, static_cast<int32_t>(i));
-      if (at != last && *at == i) mirror[k] = static_cast<int32_t>(at - j.begin());
-    }
-}
-
 void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
   support2 = kernel.support() * kernel.support();
-  if (mirror.size() != j.size()) findMirrors();  // a list filled by hand
   const long nRows = static_cast<long>(rows());
   if (nRows == 0) return;  // no rows, no start[0] to read the entry count from
   const double norm = kernel.norm(), gradNorm = kernel.gradNorm(), invH = kernel.invH(), s2 = support2;
@@ -59,47 +42,43 @@ void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
   const Vec2* pos0 = r.data();
   double* w0 = W.data();
   double* fr0 = Fr.data();
-  const int32_t* mirror0 = mirror.data();
   kernel.withShape([&](auto shape) {
 #pragma omp parallel
     {
       // Each thread one contiguous range of rows with an equal share of the entries (rows
-      // differ in cost: a wall row sees only fluid). A pair's twin entry is in a row a few
-      // cell rows on, which the same thread then mostly holds, and the force pass (static
-      // over the fluid rows) reads each row on the thread that wrote it. Interleaved chunks
-      // of rows had the threads writing and reading each other's cache lines: relax60 at
-      // 0.5/65 on 2 threads spent 1.69 s in this phase to t = 0.15 then, 0.97 s now.
+      // differ in cost: a wall row sees only fluid), and the force pass (static over the
+      // fluid rows) reads most rows on the thread that wrote them. Each thread writes its
+      // own rows only: a pair that both its particles' rows hold is evaluated twice (the same
+      // bits either way round), which cost no more than evaluating it once and writing the
+      // other row's entry too (that wrote into the other thread's cache lines and needed each
+      // entry's twin, found at every build).
       const long nt = omp_get_num_threads(), tid = omp_get_thread_num();
       const uint64_t total = row0[nRows];
       auto rowAt = [&](long t) {
         return static_cast<long>(std::lower_bound(row0, row0 + nRows, static_cast<uint32_t>(total * t / nt)) - row0);
       };
       const long first = rowAt(tid), last = tid + 1 == nt ? nRows : rowAt(tid + 1);
-      // A row in blocks: gather the pairs it evaluates, evaluate them in a loop without
-      // branches or indirection (the compiler vectorises it), scatter the values to both
-      // entries of each pair.
-      constexpr int kBlock = 64;
-      alignas(64) double d2b[kBlock], wb[kBlock], frb[kBlock];
-      uint32_t kb[kBlock];
+      // A row in blocks: gather the squared distances, then evaluate them in a loop without
+      // branches or indirection (the compiler vectorises it).
+      constexpr uint32_t kBlock = 64;
+      alignas(64) double d2b[kBlock];
       // The thread's own copies of the pointers and constants: read through the shared
       // (captured) ones, the loop reloaded them after every store (12% of its time).
       const int32_t* __restrict nb = nb0;
-      const int32_t* __restrict twin = mirror0;
       const Vec2* __restrict pos = pos0;
       double* __restrict wOut = w0;
       double* __restrict frOut = fr0;
       const double cn = norm, cg = gradNorm, ci = invH, cs2 = s2;
       for (long i = first; i < last; ++i) {
         const double xi = pos[i].x(), yi = pos[i].y();
-        uint32_t k = row0[i];
-        const uint32_t end = row0[i + 1];
-        while (k < end) {
-          int n = 0;
-          for (; k < end && n < kBlock; ++k) {
-            if (twin[k] >= 0 && nb[k] < i) continue;  // the row of nb[k] (< i) writes this entry
-            const double ddx = xi - pos[nb[k]].x(), ddy = yi - pos[nb[k]].y();
-            d2b[n] = ddx * ddx + ddy * ddy;
-            kb[n++] = k;
+        for (uint32_t k0 = row0[i], end = row0[i + 1]; k0 < end; k0 += kBlock) {
+          const int n = static_cast<int>(std::min(kBlock, end - k0));
+          const int32_t* nbk = nb + k0;
+          double* wk = wOut + k0;
+          double* frk = frOut + k0;
+          for (int t = 0; t < n; ++t) {
+            const double ddx = xi - pos[nbk[t]].x(), ddy = yi - pos[nbk[t]].y();
+            d2b[t] = ddx * ddx + ddy * ddy;
           }
           for (int t = 0; t < n; ++t) {
             const double d2 = d2b[t], d = std::sqrt(d2);
@@ -108,14 +87,8 @@ void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
             // The shape is 0 beyond the support anyway; the mask makes "in the support" mean
             // exactly |r_ij|^2 < support2.
             const double in = d2 < cs2 ? 1.0 : 0.0;
-            wb[t] = in * (cn * w);
-            frb[t] = in * (cg * dw / d);
-          }
-          for (int t = 0; t < n; ++t) {
-            const uint32_t e = kb[t];
-            const int32_t m = twin[e];
-            wOut[e] = wb[t], frOut[e] = frb[t];
-            if (m >= 0) wOut[m] = wb[t], frOut[m] = frb[t];
+            wk[t] = in * (cn * w);
+            frk[t] = in * (cg * dw / d);
           }
         }
       }

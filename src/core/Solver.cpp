@@ -33,6 +33,12 @@ inline double powGamma(double x, double gamma) {
   }
   return gamma == 1.0 ? x : std::pow(x, gamma);
 }
+
+// Tait equation of state per phase, paper eq. 7 in the form p = P0((rho/rho0)^gamma - 1) + b
+// (the printed form without "-1" gives each phase a different pressure at rest).
+inline double taitPressure(const PhaseProps& ph, double rho) {
+  return ph.P0 * (powGamma(rho / ph.rho0, ph.gamma) - 1.0) + ph.background;
+}
 }  // namespace
 
 Solver::Solver(const Scene& scene)
@@ -59,7 +65,7 @@ Solver::Solver(const Scene& scene)
   if (scene_.freeSurface) freeSurfaceBand_ = freeSurfaceBand(kernel_, scene_.dx, sigma0_, kFreeSurfaceFillCut);
   fillLattice();
   evaluateForces();
-  dt_ = dtInitial_ = chooseTimeStep();
+  dt_ = dtInitial_ = chooseTimeStep(maxSpeed2());
   if (scene_.velocityField.on && scene_.velocityField.atTime <= 0.0) {
     setVelocity([&](const Vec2& r, int ph) { return ph == kLiquid ? scene_.velocityField(r) : Vec2(Vec2::Zero()); });
     velocityFieldApplied_ = true;
@@ -261,12 +267,16 @@ private:
 void Solver::step() {
   Lap lap;
   const double dt = dt_;
-  kick(0.5 * dt);
-  if (scene_.freeSurface) advanceNumberDensity(dt);
-  drift(dt);
+  size_t bad;
+  if (scene_.freeSurface) {
+    move(0.5 * dt, 0.0);
+    advanceNumberDensity(dt);  // over the step's first positions, with the half-step velocities
+    bad = move(0.0, dt).firstInvalid;
+  } else {
+    bad = move(0.5 * dt, dt).firstInvalid;
+  }
   time_ += dt;  // the positions are now those of the new time
-  applyDomainMaps();
-  checkState();
+  if (bad < ps_.nFluid) throwInvalid(bad);
   lap(timings_.integrate);
   if ((steps_ + 1) % scene_.sortInterval == 0) {
     sortFluidByCell();
@@ -275,10 +285,10 @@ void Solver::step() {
   lap(timings_.neighbours);
   evaluateForces();
   lap = Lap();
-  kick(0.5 * dt);
+  const double vmax2 = move(0.5 * dt, 0.0).maxSpeed2;
   ++steps_;
   lap(timings_.integrate);
-  dt_ = chooseTimeStep();
+  dt_ = chooseTimeStep(vmax2);
   if (dt_ < kDtCollapse * dtInitial_) {
     // The adaptive limits follow the fastest particle: a step a million times below the
     // first one means the velocities or forces ran away (positions may still be finite).
@@ -313,8 +323,7 @@ void Solver::evaluateForces() {
     pairs_.refresh(ps_.r, kernel_);
   }
   lap(timings_.neighbours);
-  computeNumberDensity();
-  computePressure();
+  computeDensityPressure();
   copyToGhosts();
   lap(timings_.density);
   // Contact lines, the angle law and the wall colours (eq. 13) first: the stress uses them.
@@ -329,11 +338,6 @@ void Solver::evaluateForces() {
   if (scene_.surfaceTension.on && scene_.wetting.model == WettingProps::Model::Corrected)
     wetting_.applyLineForces(ps_, kernel_, wallTangentialStress_);
   lap(timings_.wetting);
-}
-
-void Solver::kick(double halfDt) {
-#pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < ps_.nFluid; ++i) ps_.v[i] += halfDt * ps_.a[i];
 }
 
 // A free surface's number density by the continuity equation in the number-density form
@@ -388,55 +392,65 @@ void Solver::advanceNumberDensity(double dt) {
   for (size_t i = 0; i < nF; ++i) ps_.sigma[i] += dt * rate[i];
 }
 
-void Solver::drift(double dt) {
-#pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < ps_.nFluid; ++i) ps_.r[i] += dt * ps_.v[i];
-}
-
-void Solver::applyDomainMaps() {
+// Leapfrog (kick-drift-kick) in one pass over the fluid particles: v += kick a, then
+// r += drift v, the periodic wrap and the reflection at symmetry planes; a drifted particle
+// with a non-finite position or velocity, or outside the computed region, is invalid.
+// Returns the first invalid particle (nFluid: none) and max |v|^2 after the kick.
+Solver::Moved Solver::move(double kick, double drift) {
   const Scene& s = scene_;
   const double lo[2] = {s.xmin, s.ymin}, hi[2] = {s.xmax, s.ymax};
-#pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < ps_.nFluid; ++i) {
+  const double out = wallLayers_ * s.dx;  // beyond the wall layers: left the computed region
+  const size_t nF = ps_.nFluid;
+  size_t bad = nF;
+  double vmax2 = 0.0;
+#pragma omp parallel for schedule(static) reduction(min : bad) reduction(max : vmax2)
+  for (size_t i = 0; i < nF; ++i) {
+    Vec2& v = ps_.v[i];
+    if (kick != 0.0) v += kick * ps_.a[i];
+    vmax2 = std::max(vmax2, v.squaredNorm());
+    if (drift == 0.0) continue;
+    Vec2& r = ps_.r[i];
+    r += drift * v;
     for (int axis = 0; axis < 2; ++axis) {
-      double& x = ps_.r[i][axis];
+      double& x = r[axis];
       const double length = hi[axis] - lo[axis];
       if (x < lo[axis]) {
         if (s.boundary[2 * axis] == BoundaryType::Periodic) x += length;
         else if (s.boundary[2 * axis] == BoundaryType::Symmetry) {
           x = 2 * lo[axis] - x;
-          ps_.v[i][axis] = -ps_.v[i][axis];
+          v[axis] = -v[axis];
         }
       } else if (x >= hi[axis]) {
         if (s.boundary[2 * axis + 1] == BoundaryType::Periodic) x -= length;
         else if (s.boundary[2 * axis + 1] == BoundaryType::Symmetry) {
           x = 2 * hi[axis] - x;
-          ps_.v[i][axis] = -ps_.v[i][axis];
+          v[axis] = -v[axis];
         }
       }
     }
+    const bool valid = r.allFinite() && v.allFinite() && r.x() >= s.xmin - out && r.x() <= s.xmax + out &&
+                       r.y() >= s.ymin - out && r.y() <= s.ymax + out;
+    if (!valid) bad = std::min(bad, i);
   }
+  return {bad, vmax2};
 }
 
-void Solver::checkState() const {
+void Solver::throwInvalid(size_t i) const {
   const Scene& s = scene_;
-  const double out = wallLayers_ * s.dx;  // beyond the wall layers: left the computed region
-  for (size_t i = 0; i < ps_.nFluid; ++i) {
-    const Vec2& r = ps_.r[i];
-    const Vec2& v = ps_.v[i];
-    std::string what;
-    if (!r.allFinite() || !v.allFinite()) what = "has a non-finite position or velocity";
-    else if (r.x() < s.xmin - out) what = "left the domain through the left side";
-    else if (r.x() > s.xmax + out) what = "left the domain through the right side";
-    else if (r.y() < s.ymin - out) what = "left the domain through the bottom";
-    else if (r.y() > s.ymax + out) what = "left the domain through the top";
-    if (what.empty()) continue;
-    std::ostringstream msg;
-    msg << "blow-up at step " << steps_ + 1 << ", t = " << time_ << ": particle " << ps_.id[i] << " ("
-        << phaseName(ps_.phase[i]) << ") at (" << r.x() << ", " << r.y() << ") v = (" << v.x() << ", "
-        << v.y() << ") " << what;
-    throw BlowUpError(msg.str());
-  }
+  const double out = wallLayers_ * s.dx;
+  const Vec2& r = ps_.r[i];
+  const Vec2& v = ps_.v[i];
+  std::string what;
+  if (!r.allFinite() || !v.allFinite()) what = "has a non-finite position or velocity";
+  else if (r.x() < s.xmin - out) what = "left the domain through the left side";
+  else if (r.x() > s.xmax + out) what = "left the domain through the right side";
+  else if (r.y() < s.ymin - out) what = "left the domain through the bottom";
+  else what = "left the domain through the top";
+  std::ostringstream msg;
+  msg << "blow-up at step " << steps_ + 1 << ", t = " << time_ << ": particle " << ps_.id[i] << " ("
+      << phaseName(ps_.phase[i]) << ") at (" << r.x() << ", " << r.y() << ") v = (" << v.x() << ", "
+      << v.y() << ") " << what;
+  throw BlowUpError(msg.str());
 }
 
 size_t Solver::wallPenetrations() const {
@@ -554,30 +568,27 @@ void Solver::findNeighbours() {
 // ------------------------------------------------------------------ physics
 
 // Hu & Adams number density (the summation form of the continuity equation, eq. 5):
-// sigma_i = sum_j W_ij over all neighbours of any phase, walls included; rho_i = m_i sigma_i.
+// sigma_i = sum_j W_ij over all neighbours of any phase, walls included; rho_i = m_i sigma_i,
+// and p_i from rho_i (eq. 7).
 // At a free surface sigma comes from the continuity equation (advanceNumberDensity) and the
 // sum measures how full each particle's support is: fill_i = sum_j W_ij / sigma0.
-void Solver::computeNumberDensity() {
+void Solver::computeDensityPressure() {
   const double w0 = kernel_.W(0.0);
   const bool freeSurface = scene_.freeSurface;
   if (freeSurface) fill_.resize(ps_.nFluid);
-#pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < ps_.nFluid; ++i) {
-    double sum = w0;
-    for (uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) sum += pairs_.W[k];
-    if (freeSurface) fill_[i] = sum / sigma0_;
-    else ps_.sigma[i] = sum;
-    ps_.rho[i] = ps_.m[i] * ps_.sigma[i];
-  }
-}
-
-// Tait equation of state per phase, paper eq. 7 in the form p = P0((rho/rho0)^gamma - 1) + b
-// (the printed form without "-1" gives each phase a different pressure at rest).
-void Solver::computePressure() {
-#pragma omp parallel for schedule(static)
-  for (size_t i = 0; i < ps_.nFluid; ++i) {
-    const PhaseProps& ph = scene_.phases[ps_.phase[i]];
-    ps_.p[i] = ph.P0 * (powGamma(ps_.rho[i] / ph.rho0, ph.gamma) - 1.0) + ph.background;
+  // Two loops in one team: with the EOS's pow calls in the sums' loop it ran ~20% slower.
+#pragma omp parallel
+  {
+#pragma omp for schedule(static)
+    for (size_t i = 0; i < ps_.nFluid; ++i) {
+      double sum = w0;
+      for (uint32_t k = pairs_.start[i]; k < pairs_.start[i + 1]; ++k) sum += pairs_.W[k];
+      if (freeSurface) fill_[i] = sum / sigma0_;
+      else ps_.sigma[i] = sum;
+      ps_.rho[i] = ps_.m[i] * ps_.sigma[i];
+    }
+#pragma omp for schedule(static)
+    for (size_t i = 0; i < ps_.nFluid; ++i) ps_.p[i] = taitPressure(scene_.phases[ps_.phase[i]], ps_.rho[i]);
   }
 }
 
@@ -746,10 +757,15 @@ void Solver::computeAccelerations() {
   }
 }
 
-double Solver::chooseTimeStep() {
-  const double h = kernel_.h();
-  double vmax2 = 0.0, cmax = 0.0, minNuInv = std::numeric_limits<double>::infinity();
+double Solver::maxSpeed2() const {
+  double vmax2 = 0.0;
   for (size_t i = 0; i < ps_.nFluid; ++i) vmax2 = std::max(vmax2, ps_.v[i].squaredNorm());
+  return vmax2;
+}
+
+double Solver::chooseTimeStep(double vmax2) {
+  const double h = kernel_.h();
+  double cmax = 0.0, minNuInv = std::numeric_limits<double>::infinity();
   for (int ph : {kLiquid, kGas}) {
     const PhaseProps& p = scene_.phases[ph];
     if (!p.present) continue;

@@ -98,10 +98,11 @@ TEST(CellList, SkinPairsAreAscendingAndWeighNothing) {
 }
 
 TEST(CellList, RefreshEvaluatesRowsLongerThanItsBlock) {
-  // PairList::refresh evaluates a row in blocks of 64 pairs and writes each pair's twin entry:
-  // rows of ~90 pairs (several blocks), every entry, both halves of each pair, must be the
-  // kernel at the pair's distance (to round-off: the same operations in another order of
-  // evaluation would still be within a few ulps).
+  // PairList::refresh evaluates a row in blocks of 64 pairs: rows of ~90 pairs (several
+  // blocks), every entry must be the kernel at the pair's distance (to round-off: the same
+  // operations in another order of evaluation would still be within a few ulps), and the two
+  // entries of a pair, (i, j) and (j, i), the same bits (each row evaluates its own: the
+  // momentum's pairwise antisymmetry rests on it).
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<Vec2> r(2000);
@@ -119,6 +120,13 @@ TEST(CellList, RefreshEvaluatesRowsLongerThanItsBlock) {
       const double d = (r[i] - r[pl.j[n]]).norm();
       ASSERT_NEAR(pl.W[n], k.W(d), 1e-14 * k.W(0)) << "row " << i << " entry " << n;
       ASSERT_NEAR(pl.Fr[n], k.dWdr(d) / d, 1e-14 * std::abs(k.dWdr(d) / d)) << "row " << i << " entry " << n;
+      const int32_t j = pl.j[n];
+      const auto first = pl.j.begin() + pl.start[j], last = pl.j.begin() + pl.start[j + 1];
+      const auto twin = std::lower_bound(first, last, static_cast<int32_t>(i));
+      ASSERT_TRUE(twin != last && *twin == static_cast<int32_t>(i)) << "row " << j << " lacks " << i;
+      const size_t m = twin - pl.j.begin();
+      ASSERT_EQ(pl.W[n], pl.W[m]) << "pair " << i << ", " << j;
+      ASSERT_EQ(pl.Fr[n], pl.Fr[m]) << "pair " << i << ", " << j;
     }
   }
   EXPECT_GT(longRows, r.size() / 2);  // the check is not vacuous: most rows span two blocks

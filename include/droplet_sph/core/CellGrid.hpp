@@ -48,19 +48,15 @@ private:
 // exactly 0 beyond the support (r_i - r_j the passes take from the positions themselves:
 // cheaper than storing it). Such a pair adds exactly nothing to any sum, and the rows' order
 // does not depend on when the list was built: a run gives the same bits whether it rebuilds
-// every step or only when the skin is used up. Each pair that both its particles' rows hold
-// is evaluated once (r_ij^2 is the same bits either way round) and written to both entries
-// through `mirror`: half the kernel evaluations (issue 16).
+// every step or only when the skin is used up.
 struct PairList {
   std::vector<uint32_t> start;  // [nRows + 1]
   std::vector<int32_t> j;
-  std::vector<int32_t> mirror;  // entry (i, j)'s twin (j, i), or -1 (j has no row, or its row lacks i)
   std::vector<double> W, Fr;
   double support2 = 0.0;  // kernel support squared
   size_t rows() const { return start.empty() ? 0 : start.size() - 1; }
   size_t pairs() const { return j.size(); }
   void refresh(const std::vector<Vec2>& r, const Kernel& kernel);
-  void findMirrors();  // after start and j are set
 };
 
 // Builds the pair list for rows [0, nRows) with the given radius (>= the kernel support),

@@ -46,7 +46,6 @@ void PairListBuilder::build(const std::vector<Vec2>& r, size_t nRows, const Cell
     const std::vector<int32_t>& b = buffers_[t].j;
     std::copy(b.begin(), b.end(), out.j.begin() + out.start[rowBegin[t]]);
   }
-  out.findMirrors();
   out.refresh(r, kernel);
 }
 

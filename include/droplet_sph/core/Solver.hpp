@@ -89,7 +89,7 @@ public:
   void setVelocity(F&& f) {
     for (size_t i = 0; i < ps_.nFluid; ++i) ps_.v[i] = f(ps_.r[i], ps_.phase[i]);
     evaluateForces();
-    dt_ = chooseTimeStep();
+    dt_ = chooseTimeStep(maxSpeed2());
   }
 
   const Scene& scene() const { return scene_; }
@@ -139,24 +139,27 @@ private:
   // -- set-up
   void fillLattice();
   // -- one step, in order
-  void kick(double halfDt);
+  struct Moved {
+    size_t firstInvalid;       // nFluid: every drifted particle finite and inside the domain
+    double maxSpeed2;          // max |v|^2 after the kick
+  };
+  Moved move(double kick, double drift);  // v += kick a; r += drift v; periodic wrap, symmetry planes
   void advanceNumberDensity(double dt);  // gas: none - the continuity equation
-  void drift(double dt);
-  void applyDomainMaps();      // periodic wrap, reflection at symmetry planes
-  void checkState() const;     // NaN / Inf / outside the domain -> BlowUpError
+  [[noreturn]] void throwInvalid(size_t i) const;  // BlowUpError naming particle i and why
   void sortFluidByCell();      // periodic re-sort for memory locality
   double wallDepth(const Vec2& r) const;  // distance past the nearest wall surface (0: inside)
   bool movedPastSkin() const;  // some fluid particle moved half the skin since the last build
   void selectGhosts();         // which fluid particles have mirror / periodic images
   void updateGhosts();         // the images' positions, velocities, masses, phases
   void findNeighbours();       // cell grid + pair list (radius support + skin)
-  void computeNumberDensity(); // sigma_i = sum_j W_ij, rho = m sigma (discrete eq. 5)
-  void computePressure();      // Tait EOS, paper eq. 7 (with the "-1", see method.md)
+  void computeDensityPressure(); // sigma_i = sum_j W_ij, rho = m sigma (discrete eq. 5), Tait EOS
+                                 // (paper eq. 7 with the "-1", see method.md)
   void copyToGhosts();         // sigma, rho, p of each ghost from its source
   void computeSurfaceTension(); // stress tensor (eqs. 9-11), contact-line normals (eq. 12)
   void extrapolateWalls();     // Adami et al. 2012 wall pressure and velocity
   void computeAccelerations(); // momentum, paper eq. 6: pressure + viscous + body force
-  double chooseTimeStep();     // fixed, capped by the adaptive limits
+  double chooseTimeStep(double vmax2);  // fixed, capped by the adaptive limits (vmax2 = max |v|^2)
+  double maxSpeed2() const;
 
   void evaluateForces();       // neighbours .. accelerations (used by step and set-up)
 
