@@ -32,10 +32,9 @@ void CellGrid::build(const std::vector<Vec2>& r, const Vec2& lo, const Vec2& hi,
 
 int CellGrid::cellOf(const Vec2& p) const { return cellY(p.y()) * nx_ + cellX(p.x()); }
 
-void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
+void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel, size_t splitRow) {
   support2 = kernel.support() * kernel.support();
-  const long nRows = static_cast<long>(rows());
-  if (nRows == 0) return;  // no rows, no start[0] to read the entry count from
+  const long nRows = static_cast<long>(rows()), split = std::min(static_cast<long>(splitRow), nRows);
   const double norm = kernel.norm(), gradNorm = kernel.gradNorm(), invH = kernel.invH(), s2 = support2;
   const uint32_t* row0 = start.data();
   const int32_t* nb0 = j.data();
@@ -45,23 +44,6 @@ void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
   kernel.withShape([&](auto shape) {
 #pragma omp parallel
     {
-      // Each thread one contiguous range of rows with an equal share of the entries (rows
-      // differ in cost: a wall row sees only fluid), and the force pass (static over the
-      // fluid rows) reads most rows on the thread that wrote them. Each thread writes its
-      // own rows only: a pair that both its particles' rows hold is evaluated twice (the same
-      // bits either way round), which cost no more than evaluating it once and writing the
-      // other row's entry too (that wrote into the other thread's cache lines and needed each
-      // entry's twin, found at every build).
-      const long nt = omp_get_num_threads(), tid = omp_get_thread_num();
-      const uint64_t total = row0[nRows];
-      auto rowAt = [&](long t) {
-        return static_cast<long>(std::lower_bound(row0, row0 + nRows, static_cast<uint32_t>(total * t / nt)) - row0);
-      };
-      const long first = rowAt(tid), last = tid + 1 == nt ? nRows : rowAt(tid + 1);
-      // A row in blocks: gather the squared distances, then evaluate them in a loop without
-      // branches or indirection (the compiler vectorises it).
-      constexpr uint32_t kBlock = 64;
-      alignas(64) double d2b[kBlock];
       // The thread's own copies of the pointers and constants: read through the shared
       // (captured) ones, the loop reloaded them after every store (12% of its time).
       const int32_t* __restrict nb = nb0;
@@ -69,7 +51,11 @@ void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
       double* __restrict wOut = w0;
       double* __restrict frOut = fr0;
       const double cn = norm, cg = gradNorm, ci = invH, cs2 = s2;
-      for (long i = first; i < last; ++i) {
+      // A row in blocks: gather the squared distances, then evaluate them in a loop without
+      // branches or indirection (the compiler vectorises it).
+      auto evaluateRow = [&](long i) {
+        constexpr uint32_t kBlock = 64;
+        alignas(64) double d2b[kBlock];
         const double xi = pos[i].x(), yi = pos[i].y();
         for (uint32_t k0 = row0[i], end = row0[i + 1]; k0 < end; k0 += kBlock) {
           const int n = static_cast<int>(std::min(kBlock, end - k0));
@@ -91,7 +77,20 @@ void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel) {
             frk[t] = in * (cg * dw / d);
           }
         }
-      }
+      };
+      // Each group of rows split as a static loop over it splits it: the passes over the
+      // fluid rows (and over the wall rows) that read these entries are static loops too, and
+      // each thread then reads the cache lines it wrote. Any other split cost: the same split
+      // taken in turn by whichever thread was free made relax60's neighbour phase 1.3x
+      // longer on 2 threads (the lines moving between the cores). Each thread writes its own
+      // rows' entries only: a pair that both its particles' rows hold is evaluated twice
+      // (the same bits either way round), which cost no more than evaluating it once and
+      // writing the other row's entry too (that wrote into the other thread's cache lines
+      // and needed each entry's twin, found at every build).
+#pragma omp for schedule(static) nowait
+      for (long i = 0; i < split; ++i) evaluateRow(i);
+#pragma omp for schedule(static) nowait
+      for (long i = split; i < nRows; ++i) evaluateRow(i);
     }
   });
 }

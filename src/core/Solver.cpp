@@ -320,7 +320,7 @@ void Solver::evaluateForces() {
     rebuildPairs_ = false;
     ++pairListBuilds_;
   } else {
-    pairs_.refresh(ps_.r, kernel_);
+    pairs_.refresh(ps_.r, kernel_, ps_.nFluid);
   }
   lap(timings_.neighbours);
   computeDensityPressure();
@@ -562,7 +562,7 @@ void Solver::findNeighbours() {
   const bool wallPairs = !scene_.freeSurface && scene_.wetting.model == WettingProps::Model::Corrected &&
                          scene_.wetting.wallStress == WettingProps::WallStress::Colour;
   pairBuilder_.build(ps_.r, nF + ps_.nWall, grid_, kernel_, kernel_.support() + skin_,
-                     [&](size_t i, int32_t j) { return i < nF || wallPairs || !ps.isWall(j); }, pairs_);
+                     [&](size_t i, int32_t j) { return i < nF || wallPairs || !ps.isWall(j); }, pairs_, nF);
 }
 
 // ------------------------------------------------------------------ physics

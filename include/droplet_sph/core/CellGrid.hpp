@@ -56,17 +56,19 @@ struct PairList {
   double support2 = 0.0;  // kernel support squared
   size_t rows() const { return start.empty() ? 0 : start.size() - 1; }
   size_t pairs() const { return j.size(); }
-  void refresh(const std::vector<Vec2>& r, const Kernel& kernel);
+  // Rows [0, splitRow) and [splitRow, rows()) are each divided among the threads as a static
+  // OpenMP loop over them divides them (the solver's fluid rows and wall rows).
+  void refresh(const std::vector<Vec2>& r, const Kernel& kernel, size_t splitRow = 0);
 };
 
 // Builds the pair list for rows [0, nRows) with the given radius (>= the kernel support),
-// then refreshes it. `accept(i, j)` filters candidates (j != i is always required). OpenMP
+// then refreshes it (splitRow: see PairList::refresh). `accept(i, j)` filters candidates (j != i is always required). OpenMP
 // over rows; each thread gathers into its own buffer.
 class PairListBuilder {
 public:
   template <class Accept>
   void build(const std::vector<Vec2>& r, size_t nRows, const CellGrid& grid, const Kernel& kernel,
-             double radius, Accept&& accept, PairList& out);
+             double radius, Accept&& accept, PairList& out, size_t splitRow = 0);
 
 private:
   // One per thread; aligned to a cache line so that the threads' push_backs do not false-share.

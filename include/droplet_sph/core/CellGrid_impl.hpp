@@ -8,7 +8,8 @@ namespace droplet_sph {
 
 template <class Accept>
 void PairListBuilder::build(const std::vector<Vec2>& r, size_t nRows, const CellGrid& grid,
-                            const Kernel& kernel, double radius, Accept&& accept, PairList& out) {
+                            const Kernel& kernel, double radius, Accept&& accept, PairList& out,
+                            size_t splitRow) {
   const int nThreads = omp_get_max_threads();
   if (static_cast<int>(buffers_.size()) < nThreads) buffers_.resize(nThreads);
   counts_.assign(nRows, 0);
@@ -46,7 +47,7 @@ void PairListBuilder::build(const std::vector<Vec2>& r, size_t nRows, const Cell
     const std::vector<int32_t>& b = buffers_[t].j;
     std::copy(b.begin(), b.end(), out.j.begin() + out.start[rowBegin[t]]);
   }
-  out.refresh(r, kernel);
+  out.refresh(r, kernel, splitRow);
 }
 
 }  // namespace droplet_sph
