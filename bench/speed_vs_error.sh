@@ -13,7 +13,7 @@
 #              eq. 15 (the h* > delta branch: in 2D h* > delta, method.md 5)
 # One thread per run, JOBS runs at a time (bench/sweep.py; RESUME=1 keeps the runs a cut
 # sweep finished; default 2, the cores here: every run then has one
-# core and shares the memory bus with one other, the same for all). About 12 minutes on 2 cores.
+# core and shares the memory bus with one other, the same for all). About 9-12 minutes on 2 cores.
 # Writes bench/speed_vs_error.csv and bench/speed_vs_error.png, prints the table for
 # bench/RESULTS.md.
 #   bash bench/speed_vs_error.sh [JOBS]
