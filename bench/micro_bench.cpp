@@ -46,7 +46,7 @@ void BM_PairListBuild(benchmark::State& state) {
   const size_t rows = ps.nFluid + ps.nWall;
   for (auto _ : state)
     builder.build(ps.r, rows, grid, s.kernel(), searchRadius(s),
-                  [&](size_t i, int32_t j) { return i < ps.nFluid || !ps.isWall(j); }, pl);
+                  [&](size_t i, int32_t j) { return i < ps.nFluid || !ps.isWall(j); }, pl, ps.nFluid);
   state.counters["pairs_per_row"] = double(pl.pairs()) / rows;
   state.counters["rows_per_s"] = benchmark::Counter(double(rows) * state.iterations(), benchmark::Counter::kIsRate);
 }
@@ -55,7 +55,7 @@ void BM_PairListRefresh(benchmark::State& state) {
   omp_set_num_threads(static_cast<int>(state.range(0)));
   const Solver& s = reference();
   PairList pl = s.pairs();
-  for (auto _ : state) pl.refresh(s.particles().r, s.kernel());
+  for (auto _ : state) pl.refresh(s.particles().r, s.kernel(), s.particles().nFluid);  // the solver's split
   state.counters["pairs_per_s"] = benchmark::Counter(double(pl.pairs()) * state.iterations(), benchmark::Counter::kIsRate);
 }
 

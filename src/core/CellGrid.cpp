@@ -3,8 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <omp.h>
-
 namespace droplet_sph {
 
 void CellGrid::setBox(const Vec2& lo, const Vec2& hi, double cellSize) {
@@ -34,7 +32,7 @@ int CellGrid::cellOf(const Vec2& p) const { return cellY(p.y()) * nx_ + cellX(p.
 
 void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel, size_t splitRow) {
   support2 = kernel.support() * kernel.support();
-  const long nRows = static_cast<long>(rows()), split = std::min(static_cast<long>(splitRow), nRows);
+  const long nRows = static_cast<long>(rows()), split = static_cast<long>(std::min(splitRow, rows()));
   const double norm = kernel.norm(), gradNorm = kernel.gradNorm(), invH = kernel.invH(), s2 = support2;
   const uint32_t* row0 = start.data();
   const int32_t* nb0 = j.data();
@@ -78,9 +76,10 @@ void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel, size_t 
           }
         }
       };
-      // Each group of rows split as a static loop over it splits it: the passes over the
-      // fluid rows (and over the wall rows) that read these entries are static loops too, and
-      // each thread then reads the cache lines it wrote. Any other split cost: the same split
+      // Each group of rows split as a static loop over it splits it: the density and force
+      // passes over the fluid rows and the wall extrapolation over the wall rows, which read
+      // these entries, are static loops too, and each thread then reads the cache lines it
+      // wrote (the two-phase stress pass too where it has no wall rows). Any other split cost: the same split
       // taken in turn by whichever thread was free made relax60's neighbour phase 1.3x
       // longer on 2 threads (the lines moving between the cores). Each thread writes its own
       // rows' entries only: a pair that both its particles' rows hold is evaluated twice

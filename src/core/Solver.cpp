@@ -285,7 +285,7 @@ void Solver::step() {
   lap(timings_.neighbours);
   evaluateForces();
   lap = Lap();
-  const double vmax2 = move(0.5 * dt, 0.0).maxSpeed2;
+  const double vmax2 = move(0.5 * dt, 0.0).vmax2;
   ++steps_;
   lap(timings_.integrate);
   dt_ = chooseTimeStep(vmax2);
@@ -392,14 +392,13 @@ void Solver::advanceNumberDensity(double dt) {
   for (size_t i = 0; i < nF; ++i) ps_.sigma[i] += dt * rate[i];
 }
 
-// Leapfrog (kick-drift-kick) in one pass over the fluid particles: v += kick a, then
-// r += drift v, the periodic wrap and the reflection at symmetry planes; a drifted particle
-// with a non-finite position or velocity, or outside the computed region, is invalid.
-// Returns the first invalid particle (nFluid: none) and max |v|^2 after the kick.
+// One pass over the fluid particles for a half step of the leapfrog (kick-drift-kick):
+// v += kick a (kick 0: none), then, if drift != 0, r += drift v, the periodic wrap, the
+// reflection at symmetry planes and the validity check (invalidReason). Returns the first
+// invalid particle (nFluid: none, always so without a drift) and max |v|^2 after the kick.
 Solver::Moved Solver::move(double kick, double drift) {
   const Scene& s = scene_;
   const double lo[2] = {s.xmin, s.ymin}, hi[2] = {s.xmax, s.ymax};
-  const double out = wallLayers_ * s.dx;  // beyond the wall layers: left the computed region
   const size_t nF = ps_.nFluid;
   size_t bad = nF;
   double vmax2 = 0.0;
@@ -428,28 +427,31 @@ Solver::Moved Solver::move(double kick, double drift) {
         }
       }
     }
-    const bool valid = r.allFinite() && v.allFinite() && r.x() >= s.xmin - out && r.x() <= s.xmax + out &&
-                       r.y() >= s.ymin - out && r.y() <= s.ymax + out;
-    if (!valid) bad = std::min(bad, i);
+    if (invalidReason(r, v)) bad = std::min(bad, i);
   }
   return {bad, vmax2};
 }
 
-void Solver::throwInvalid(size_t i) const {
+// Why a particle at r with velocity v is a blow-up, or nullptr: a non-finite position or
+// velocity, or a position beyond the wall layers (outside the computed region).
+const char* Solver::invalidReason(const Vec2& r, const Vec2& v) const {
   const Scene& s = scene_;
   const double out = wallLayers_ * s.dx;
+  if (!r.allFinite() || !v.allFinite()) return "has a non-finite position or velocity";
+  if (r.x() < s.xmin - out) return "left the domain through the left side";
+  if (r.x() > s.xmax + out) return "left the domain through the right side";
+  if (r.y() < s.ymin - out) return "left the domain through the bottom";
+  if (r.y() > s.ymax + out) return "left the domain through the top";
+  return nullptr;
+}
+
+void Solver::throwInvalid(size_t i) const {
   const Vec2& r = ps_.r[i];
   const Vec2& v = ps_.v[i];
-  std::string what;
-  if (!r.allFinite() || !v.allFinite()) what = "has a non-finite position or velocity";
-  else if (r.x() < s.xmin - out) what = "left the domain through the left side";
-  else if (r.x() > s.xmax + out) what = "left the domain through the right side";
-  else if (r.y() < s.ymin - out) what = "left the domain through the bottom";
-  else what = "left the domain through the top";
   std::ostringstream msg;
   msg << "blow-up at step " << steps_ + 1 << ", t = " << time_ << ": particle " << ps_.id[i] << " ("
       << phaseName(ps_.phase[i]) << ") at (" << r.x() << ", " << r.y() << ") v = (" << v.x() << ", "
-      << v.y() << ") " << what;
+      << v.y() << ") " << invalidReason(r, v);
   throw BlowUpError(msg.str());
 }
 

@@ -75,7 +75,9 @@ size_t computeSurfaceStress(const PairList& pairs, const PairCoefficients& alpha
   // Below this |gradC| (in units of 1/h) the normal is undefined: skip that pair of colours.
   const double tiny = 1e-6 / h;
   size_t count = 0;
-  // Static, contiguous rows, like the pair refresh that wrote their pair data (see there).
+  // Static, contiguous rows, as the pair refresh splits the fluid rows that wrote their pair
+  // data (see there); with the wall rows too, one range over both (a little off the
+  // refresh's split of them: a matter of speed only).
 #pragma omp parallel for schedule(static) reduction(+ : count)
   for (size_t i = 0; i < nRows; ++i) {
     const int32_t k = ps.colour[i];

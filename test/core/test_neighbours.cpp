@@ -6,6 +6,8 @@
 #include <cmath>
 #include <random>
 
+#include <omp.h>
+
 #include "TestUtil.hpp"
 #include "droplet_sph/core/CellGrid.hpp"
 
@@ -132,8 +134,40 @@ TEST(CellList, RefreshEvaluatesRowsLongerThanItsBlock) {
   EXPECT_GT(longRows, r.size() / 2);  // the check is not vacuous: most rows span two blocks
 }
 
+TEST(CellList, RefreshGivesTheSameBitsForAnySplit) {
+  // refresh(r, kernel, splitRow) divides rows [0, splitRow) and [splitRow, rows()) among the
+  // threads separately (the solver: fluid rows, wall rows); the entries must not depend on it,
+  // nor on the thread count: each is one row's own evaluation. Compared bit for bit.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec2> r(1500);
+  for (auto& p : r) p = Vec2(u(rng), u(rng));
+  const Kernel k(KernelType::QuinticSpline, 0.02);
+  CellGrid grid;
+  grid.build(r, Vec2(-0.01, -0.01), Vec2(1.01, 1.01), 1.05 * k.support());
+  PairListBuilder builder;
+  PairList ref;
+  const int maxThreads = omp_get_max_threads();
+  omp_set_num_threads(1);
+  builder.build(r, 1000, grid, k, 1.05 * k.support(), [](size_t, int32_t) { return true; }, ref);
+  ASSERT_GT(ref.pairs(), 10000u);
+  for (int threads : {1, 2, 3})
+    for (size_t split : {size_t(0), size_t(1), size_t(617), size_t(1000), size_t(5000)}) {
+      omp_set_num_threads(threads);
+      PairList pl = ref;
+      std::fill(pl.W.begin(), pl.W.end(), -1.0);
+      std::fill(pl.Fr.begin(), pl.Fr.end(), -1.0);
+      pl.refresh(r, k, split);
+      for (size_t n = 0; n < ref.pairs(); ++n) {
+        ASSERT_EQ(pl.W[n], ref.W[n]) << threads << " threads, split " << split << ", entry " << n;
+        ASSERT_EQ(pl.Fr[n], ref.Fr[n]) << threads << " threads, split " << split << ", entry " << n;
+      }
+    }
+  omp_set_num_threads(maxThreads);
+}
+
 TEST(CellList, RefreshOfAnEmptyListDoesNothing) {
-  // No rows (an empty start array): refresh must not read start[0] to split the work.
+  // No rows (an empty start array): refresh must not read start[0] or any row.
   const Kernel k(KernelType::QuinticSpline, 0.01);
   PairList pl;
   pl.refresh({}, k);

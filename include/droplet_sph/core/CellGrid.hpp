@@ -48,7 +48,9 @@ private:
 // exactly 0 beyond the support (r_i - r_j the passes take from the positions themselves:
 // cheaper than storing it). Such a pair adds exactly nothing to any sum, and the rows' order
 // does not depend on when the list was built: a run gives the same bits whether it rebuilds
-// every step or only when the skin is used up.
+// every step or only when the skin is used up. The two entries of a pair, (i, j) and (j, i),
+// hold the same bits (r_ij^2 is exact either way round, and each row evaluates its own), on
+// which the pairwise antisymmetry of the momentum equation rests.
 struct PairList {
   std::vector<uint32_t> start;  // [nRows + 1]
   std::vector<int32_t> j;
@@ -57,13 +59,14 @@ struct PairList {
   size_t rows() const { return start.empty() ? 0 : start.size() - 1; }
   size_t pairs() const { return j.size(); }
   // Rows [0, splitRow) and [splitRow, rows()) are each divided among the threads as a static
-  // OpenMP loop over them divides them (the solver's fluid rows and wall rows).
+  // OpenMP loop over them divides them (the solver's fluid rows and wall rows; a splitRow
+  // past the last row: one range). Any split gives the same bits.
   void refresh(const std::vector<Vec2>& r, const Kernel& kernel, size_t splitRow = 0);
 };
 
 // Builds the pair list for rows [0, nRows) with the given radius (>= the kernel support),
-// then refreshes it (splitRow: see PairList::refresh). `accept(i, j)` filters candidates (j != i is always required). OpenMP
-// over rows; each thread gathers into its own buffer.
+// then refreshes it (splitRow: see PairList::refresh). `accept(i, j)` filters candidates
+// (j != i is always required). OpenMP over rows; each thread gathers into its own buffer.
 class PairListBuilder {
 public:
   template <class Accept>

@@ -140,11 +140,13 @@ private:
   void fillLattice();
   // -- one step, in order
   struct Moved {
-    size_t firstInvalid;       // nFluid: every drifted particle finite and inside the domain
-    double maxSpeed2;          // max |v|^2 after the kick
+    size_t firstInvalid;       // nFluid: every drifted particle valid (always so without a drift)
+    double vmax2;              // max |v|^2 after the kick
   };
-  Moved move(double kick, double drift);  // v += kick a; r += drift v; periodic wrap, symmetry planes
+  // A half step: v += kick a; if drift != 0, r += drift v, periodic wrap, symmetry planes, check.
+  Moved move(double kick, double drift);
   void advanceNumberDensity(double dt);  // gas: none - the continuity equation
+  const char* invalidReason(const Vec2& r, const Vec2& v) const;  // non-finite or out: why; else nullptr
   [[noreturn]] void throwInvalid(size_t i) const;  // BlowUpError naming particle i and why
   void sortFluidByCell();      // periodic re-sort for memory locality
   double wallDepth(const Vec2& r) const;  // distance past the nearest wall surface (0: inside)
@@ -152,14 +154,15 @@ private:
   void selectGhosts();         // which fluid particles have mirror / periodic images
   void updateGhosts();         // the images' positions, velocities, masses, phases
   void findNeighbours();       // cell grid + pair list (radius support + skin)
-  void computeDensityPressure(); // sigma_i = sum_j W_ij, rho = m sigma (discrete eq. 5), Tait EOS
-                                 // (paper eq. 7 with the "-1", see method.md)
+  // sigma_i = sum_j W_ij, rho = m sigma (discrete eq. 5); p by the Tait EOS (paper eq. 7, with
+  // the "-1": method.md)
+  void computeDensityPressure();
   void copyToGhosts();         // sigma, rho, p of each ghost from its source
   void computeSurfaceTension(); // stress tensor (eqs. 9-11), contact-line normals (eq. 12)
   void extrapolateWalls();     // Adami et al. 2012 wall pressure and velocity
   void computeAccelerations(); // momentum, paper eq. 6: pressure + viscous + body force
   double chooseTimeStep(double vmax2);  // fixed, capped by the adaptive limits (vmax2 = max |v|^2)
-  double maxSpeed2() const;
+  double maxSpeed2() const;   // max |v|^2 over the fluid particles
 
   void evaluateForces();       // neighbours .. accelerations (used by step and set-up)
 
