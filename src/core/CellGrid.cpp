@@ -79,9 +79,9 @@ void PairList::refresh(const std::vector<Vec2>& r, const Kernel& kernel, size_t 
       // Each group of rows split as a static loop over it splits it: the density and force
       // passes over the fluid rows and the wall extrapolation over the wall rows, which read
       // these entries, are static loops too, and each thread then reads the cache lines it
-      // wrote (the two-phase stress pass too where it has no wall rows). Any other split cost: the same split
-      // taken in turn by whichever thread was free made relax60's neighbour phase 1.3x
-      // longer on 2 threads (the lines moving between the cores). Each thread writes its own
+      // wrote (the two-phase stress pass too where it has no wall rows). Any other split
+      // cost: the same split taken in turn by whichever thread was free made relax60's
+      // neighbour phase 1.3x longer on 2 threads (the lines moving between the cores). Each thread writes its own
       // rows' entries only: a pair that both its particles' rows hold is evaluated twice
       // (the same bits either way round), which cost no more than evaluating it once and
       // writing the other row's entry too (that wrote into the other thread's cache lines

@@ -42,6 +42,25 @@ std::vector<int32_t> row(const PairList& pl, const std::vector<Vec2>& r, size_t 
   return v;
 }
 
+// n points uniform in the unit square (seeded), and the pair list of their first `rows` rows
+// within `radius`, every candidate accepted.
+std::vector<Vec2> randomPoints(unsigned seed, size_t n) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<Vec2> r(n);
+  for (auto& p : r) p = Vec2(u(rng), u(rng));
+  return r;
+}
+
+PairList pairsOf(const std::vector<Vec2>& r, size_t rows, const Kernel& k, double radius) {
+  CellGrid grid;
+  grid.build(r, Vec2(-0.01, -0.01), Vec2(1.01, 1.01), radius);
+  PairListBuilder builder;
+  PairList pl;
+  builder.build(r, rows, grid, k, radius, [](size_t, int32_t) { return true; }, pl);
+  return pl;
+}
+
 TEST(CellList, EqualsBruteForceOnRandomPoints) {
   std::mt19937 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -73,17 +92,10 @@ TEST(CellList, EqualsBruteForceOnRandomPoints) {
 TEST(CellList, SkinPairsAreAscendingAndWeighNothing) {
   // A radius 1.25 x the support: rows ascending (the canonical order), every pair within
   // the radius present, and those beyond the support with W = F/r = 0 exactly.
-  std::mt19937 rng(11);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Vec2> r(2000);
-  for (auto& p : r) p = Vec2(u(rng), u(rng));
+  const std::vector<Vec2> r = randomPoints(11, 2000);
   const Kernel k(KernelType::WendlandC2, 0.02);
   const double radius = 1.25 * k.support();
-  CellGrid grid;
-  grid.build(r, Vec2(-0.01, -0.01), Vec2(1.01, 1.01), radius);
-  PairListBuilder builder;
-  PairList pl;
-  builder.build(r, r.size(), grid, k, radius, [](size_t, int32_t) { return true; }, pl);
+  const PairList pl = pairsOf(r, r.size(), k, radius);
   const auto ref = bruteForceNeighbours(r, r.size(), radius);
   size_t beyond = 0;
   for (size_t i = 0; i < r.size(); ++i) {
@@ -105,16 +117,9 @@ TEST(CellList, RefreshEvaluatesRowsLongerThanItsBlock) {
   // operations in another order of evaluation would still be within a few ulps), and the two
   // entries of a pair, (i, j) and (j, i), the same bits (each row evaluates its own: the
   // momentum's pairwise antisymmetry rests on it).
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Vec2> r(2000);
-  for (auto& p : r) p = Vec2(u(rng), u(rng));
+  const std::vector<Vec2> r = randomPoints(5, 2000);
   const Kernel k(KernelType::WendlandC2, 0.06);  // support 0.12: ~90 neighbours a row
-  CellGrid grid;
-  grid.build(r, Vec2(-0.01, -0.01), Vec2(1.01, 1.01), k.support());
-  PairListBuilder builder;
-  PairList pl;
-  builder.build(r, r.size(), grid, k, k.support(), [](size_t, int32_t) { return true; }, pl);
+  const PairList pl = pairsOf(r, r.size(), k, k.support());
   size_t longRows = 0;
   for (size_t i = 0; i < r.size(); ++i) {
     longRows += pl.start[i + 1] - pl.start[i] > 64;
@@ -138,18 +143,11 @@ TEST(CellList, RefreshGivesTheSameBitsForAnySplit) {
   // refresh(r, kernel, splitRow) divides rows [0, splitRow) and [splitRow, rows()) among the
   // threads separately (the solver: fluid rows, wall rows); the entries must not depend on it,
   // nor on the thread count: each is one row's own evaluation. Compared bit for bit.
-  std::mt19937 rng(7);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  std::vector<Vec2> r(1500);
-  for (auto& p : r) p = Vec2(u(rng), u(rng));
+  const std::vector<Vec2> r = randomPoints(7, 1500);
   const Kernel k(KernelType::QuinticSpline, 0.02);
-  CellGrid grid;
-  grid.build(r, Vec2(-0.01, -0.01), Vec2(1.01, 1.01), 1.05 * k.support());
-  PairListBuilder builder;
-  PairList ref;
   const int maxThreads = omp_get_max_threads();
   omp_set_num_threads(1);
-  builder.build(r, 1000, grid, k, 1.05 * k.support(), [](size_t, int32_t) { return true; }, ref);
+  const PairList ref = pairsOf(r, 1000, k, 1.05 * k.support());
   ASSERT_GT(ref.pairs(), 10000u);
   for (int threads : {1, 2, 3})
     for (size_t split : {size_t(0), size_t(1), size_t(617), size_t(1000), size_t(5000)}) {
