@@ -8,6 +8,8 @@
 # compresses the air by under 5%; background 5 kPa in both phases, above alpha / (2 h).
 # The step is adaptive: the capillary limit on the air density sets it (~1.5e-8 s).
 # theta_D: --set wetting.theta_deg=<degrees> (the sweep: bench/impact_sweep.sh).
+# Without the air (experimental): --set gas=none --set resolution.h_over_dx=1.3 (at h = dx the
+# free-surface liquid blows up here; bench/RESULTS.md, free-surface liquid).
 name: impact_water
 domain: {xmin: 0, xmax: 1125e-6, ymin: 0, ymax: 1125e-6}
 resolution: {dx: 1125e-6/100, kernel: quintic, h_over_dx: 1.0}

@@ -778,7 +778,7 @@ std::string backgroundNote(const Scene& scene) {
     std::string note =
         "gas: none (the free-surface liquid) is experimental: it meets the two-phase results for drops at rest or "
         "relaxing on a wall at coarse resolution (relax60 at 0.5/30); finer ones over-spread or blow up, and so do "
-        "impacts (bench/RESULTS.md, free-surface liquid)";
+        "impacts at h = dx (the water impact finishes at h = 1.3 dx; bench/RESULTS.md, free-surface liquid)";
     if (scene.liquidBackgroundDropped > 0.0)
       note += "; phases.liquid.background = " + num(scene.liquidBackgroundDropped) + " is not used (a free surface is at p = 0)";
     return note;
