@@ -1,6 +1,7 @@
 #!/usr/bin/python3
-"""The wetted base of a drop on the floor (y = 0, as in the impact scenes) from a run's particle frames, bridging
-gaps in its first layer: D/D0 = x_edge / R for a half drop at a symmetry plane x = 0.
+"""The wetted base of a drop on the floor (y = 0, as in the impact scenes) from a run's
+particle frames, bridging gaps in its first layer: D/D0 = x_edge / R for a half drop at a
+symmetry plane x = 0.
 
   base_extent.py RUN_DIR DX R [GAP_DX]
 
@@ -26,10 +27,10 @@ with h5py.File(f"{run}/run.h5", "r") as f:
         phase, x, y = g["phase"][:], g["x"][:], g["y"][:]
         layer = np.sort(x[(phase == 0) & (y < dx)])
         edge = 0.0
-        for xv in layer:
+        for xv in layer:  # ascending
             if xv - edge > gap:
                 break
-            edge = max(edge, xv)
+            edge = xv
         series.append((g.attrs["time"], edge / radius))
 t, d = np.array(series).T
 k = int(np.argmax(d))
