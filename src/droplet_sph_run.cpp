@@ -193,7 +193,7 @@ int main(int argc, char** argv) {
               << " limit; using the adaptive step " << solver->dt() << "\n";
   try {
     recorder->observe(*solver);
-    while (solver->time() < scene.endTime * (1 - 1e-12)) {
+    while (solver->time() < scene.endTime * (1 - 1e-12) && !recorder->atRest()) {
       solver->step();
       recorder->observe(*solver);
       if (checkpoints.due(solver->time())) writeCheckpoint(*solver, checkpointPath);
@@ -224,6 +224,8 @@ int main(int argc, char** argv) {
     std::cerr << "droplet_sph_run: " << e.what() << "\n";
     return 4;
   }
+  if (scene.stopsAtRest())
+    std::cerr << "droplet_sph_run: " << (recorder->atRest() ? "at rest" : "not at rest by the end time") << " (time.rest)\n";
   std::cerr << "droplet_sph_run: done: " << solver->stepCount() << " steps to t = " << solver->time()
             << "; wrote " << args.out << "/{run.h5, run.xdmf, summary.json}\n";
   return 0;

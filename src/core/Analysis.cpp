@@ -309,7 +309,7 @@ double meanFrom(const std::vector<Diagnostics>& h, double from, Get get) {
 // the exact cap of the same (mirrored) area at the target angle.
 void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history,
                     std::vector<std::pair<std::string, double>>& m) {
-  const double from = 0.8 * history.back().time;
+  const double from = metricsWindowStart(scene, history);
   const double theta = targetContactAngle(scene);
   const Body& drop = *scene.drop();
   // The liquid in the domain is a half (quarter) drop when symmetry planes cut the body.
@@ -400,16 +400,33 @@ void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history,
 }
 }  // namespace
 
+double metricsWindowStart(const Scene& scene, const std::vector<Diagnostics>& history) {
+  if (history.empty()) return 0.0;
+  if (scene.stopsAtRest()) {
+    RestWatch rest(scene.restKineticEnergy, scene.restHold);
+    for (const Diagnostics& d : history) rest.add(d.time, d.kineticEnergyLiquid);
+    if (rest.atRest()) return rest.since();
+  }
+  return 0.8 * history.back().time;
+}
+
 std::vector<std::pair<std::string, double>> caseMetrics(const Scene& scene,
                                                         const std::vector<Diagnostics>& history) {
   std::vector<std::pair<std::string, double>> m;
+  if (!history.empty() && scene.stopsAtRest()) {
+    RestWatch rest(scene.restKineticEnergy, scene.restHold);
+    for (const Diagnostics& d : history) rest.add(d.time, d.kineticEnergyLiquid);
+    m.push_back({"at_rest", rest.atRest() ? 1.0 : 0.0});
+    m.push_back({"rest_time", rest.atRest() ? rest.since() : std::numeric_limits<double>::quiet_NaN()});
+  }
   const Body* drop = scene.drop();
   if (history.empty() || !drop || !scene.surfaceTension.on) return m;
   const double alpha = scene.surfaceTension.alpha, R = drop->radius;
   const PhaseProps &in = scene.phases[kLiquid], &out = scene.phases[kGas];
 
-  // Static drop: jump and spurious currents averaged over the last 20% of the run.
-  const double tEnd = history.back().time, tFrom = 0.8 * tEnd;
+  // Static drop: jump and spurious currents averaged over the end window (the last 20% of the
+  // run, or its rest stretch).
+  const double tFrom = metricsWindowStart(scene, history);
   double jump = 0, ca = 0, caLiquid = 0, interface = 0;
   int count = 0;
   for (const Diagnostics& d : history) {

@@ -48,6 +48,7 @@ Recorder::Recorder(const std::string& outDir, const Scene& scene)
       hasDrop_(scene.drop() != nullptr),
       surfaceTension_(scene.surfaceTension.on),
       contactDiagnostics_(scene.drop() && !sceneWalls(scene).empty() && (scene.phases[kGas].present || scene.freeSurface)),
+      rest_(scene.stopsAtRest() ? scene.restKineticEnergy : -1.0, scene.restHold),
       start_(std::chrono::steady_clock::now()) {
   std::error_code ec;
   std::filesystem::create_directories(outDir, ec);
@@ -91,6 +92,7 @@ void Recorder::writeRow(const Diagnostics& d) {
   }
   lastRowTime_ = d.time;
   history_.push_back(d);
+  rest_.add(d.time, d.kineticEnergyLiquid);
   std::vector<std::pair<std::string, double>> row{{"time", d.time},
                          {"step", double(d.step)},
                          {"dt", d.dt},

@@ -708,6 +708,12 @@ Scene buildScene(const YAML::Node& root) {
       s.fixedDt = t.number("dt", std::nullopt, 0, 1, true);
     }
     s.endTime = t.number("end", std::nullopt, 0, kInf, true);
+    if (t.has("rest")) {
+      MapReader r(t.child("rest"), "time.rest");
+      s.restKineticEnergy = r.number("kinetic_energy", std::nullopt, 0, kInf, true);
+      s.restHold = r.number("hold", std::nullopt, 0, s.endTime, true);
+      r.rejectUnknown();
+    }
     t.rejectUnknown();
   }
   if (top.has("output")) {

@@ -25,11 +25,14 @@ inline std::map<std::string, double> runCaseMetrics(const Scene& scene, Solver**
   last = std::make_unique<Solver>(scene);
   Solver& s = *last;
   std::vector<Diagnostics> history{measure(s)};
+  RestWatch rest(scene.stopsAtRest() ? scene.restKineticEnergy : -1.0, scene.restHold);
+  rest.add(history.back().time, history.back().kineticEnergyLiquid);
   double next = scene.outputInterval;
-  while (s.time() < scene.endTime * (1 - 1e-12)) {
+  while (s.time() < scene.endTime * (1 - 1e-12) && !rest.atRest()) {
     s.step();
     if (s.time() >= next * (1 - 1e-9)) {
       history.push_back(measure(s));
+      rest.add(history.back().time, history.back().kineticEnergyLiquid);
       next += scene.outputInterval;
     }
   }

@@ -166,3 +166,40 @@ TEST(Scene, BackgroundBelowTheSurfaceStressIsNoted) {
                                                {"phases.liquid.background", "360"},
                                                {"phases.gas.background", "360"}})), "");
 }
+
+namespace {
+
+TEST(Scene, RestCriterionLoadsAndRejectsBadValues) {
+  const Scene s = loadSceneText(kValid, {{"time.rest", "{kinetic_energy: 1e-8, hold: 0.05}"}});
+  ASSERT_TRUE(s.stopsAtRest());
+  EXPECT_DOUBLE_EQ(s.restKineticEnergy, 1e-8);
+  EXPECT_DOUBLE_EQ(s.restHold, 0.05);
+  EXPECT_FALSE(loadSceneText(kValid).stopsAtRest());
+  // A hold longer than the run could never be met: the error names the key and the range.
+  try {
+    loadSceneText(kValid, {{"time.rest", "{kinetic_energy: 1e-8, hold: 0.5}"}});
+    ADD_FAILURE() << "a hold past time.end was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("time.rest.hold"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(loadSceneText(kValid, {{"time.rest", "{kinetic_energy: 0, hold: 0.05}"}}), SceneError);
+  EXPECT_THROW(loadSceneText(kValid, {{"time.rest", "{kinetic_energy: 1e-8, hold: 0.05, tol: 1}"}}), SceneError);
+}
+
+TEST(Analysis, RestWatchNeedsTheWholeHoldBelowTheThreshold) {
+  RestWatch w(1.0, 0.5);
+  w.add(0.0, 2.0);
+  w.add(0.2, 0.5);  // below from 0.2 on
+  w.add(0.6, 0.5);
+  EXPECT_FALSE(w.atRest());  // 0.4 below, hold 0.5
+  w.add(0.7, 1.5);           // a rise restarts the stretch
+  w.add(1.0, 0.9);
+  w.add(1.4, 0.9);
+  EXPECT_FALSE(w.atRest());
+  EXPECT_DOUBLE_EQ(w.since(), 1.0);
+  w.add(1.5, 0.9);
+  EXPECT_TRUE(w.atRest());
+  EXPECT_DOUBLE_EQ(w.since(), 1.0);
+}
+
+}  // namespace

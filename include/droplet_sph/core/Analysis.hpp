@@ -1,6 +1,7 @@
 // End-of-run case metrics from the diagnostics history (method.md 5), and the theory
 // they are compared with.
 #pragma once
+#include <cmath>
 #include <complex>
 #include <string>
 #include <utility>
@@ -96,7 +97,31 @@ double maxSpreadEq15(double We, double Re, double theta, bool thinFilm);
 // model, Young's angle for the three-phase one; NaN without a wetting model.
 double targetContactAngle(const Scene& scene);
 
-// Metrics for summary.json ("name", value); exact references as "name_exact".
+// Rest judged by the kinetic energy (a drop still moving has an error of its speed, not of the
+// scheme): fed the liquid's kinetic energy at each output time, at rest once it has stayed
+// below `threshold` for `hold` of simulated time; since() is when that stretch began.
+class RestWatch {
+public:
+  RestWatch(double threshold, double hold) : threshold_(threshold), hold_(hold) {}
+  void add(double time, double kineticEnergy) {
+    if (!(kineticEnergy < threshold_)) since_ = std::nan("");
+    else if (std::isnan(since_)) since_ = time;
+    last_ = time;
+  }
+  bool atRest() const { return !std::isnan(since_) && last_ - since_ >= hold_; }
+  double since() const { return since_; }
+
+private:
+  double threshold_, hold_;
+  double since_ = std::nan(""), last_ = std::nan("");
+};
+
+// Where the end-of-run averages start: with time.rest, the rest stretch of a run that ended at
+// rest (RestWatch::since); otherwise the last 20% of the run.
+double metricsWindowStart(const Scene& scene, const std::vector<Diagnostics>& history);
+
+// Metrics for summary.json ("name", value); exact references as "name_exact". With time.rest
+// also at_rest (1 or 0) and rest_time (the start of the rest stretch, NaN without one).
 std::vector<std::pair<std::string, double>> caseMetrics(const Scene& scene,
                                                         const std::vector<Diagnostics>& history);
 

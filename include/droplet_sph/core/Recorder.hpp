@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "droplet_sph/core/Analysis.hpp"
 #include "droplet_sph/core/Diagnostics.hpp"
 #include "droplet_sph/core/H5Output.hpp"
 #include "droplet_sph/core/Solver.hpp"
@@ -46,6 +47,8 @@ public:
   // Writes summary.json. `status` is "finished" or "failed"; `error` is empty or one line.
   void writeSummary(const Solver& solver, const std::string& status, const std::string& error);
 
+  // With the scene's time.rest: the liquid has been at rest long enough to end the run.
+  bool atRest() const { return rest_.atRest(); }
   const Diagnostics& initial() const { return initial_; }
   const std::string& outDir() const { return outDir_; }
 
@@ -60,6 +63,7 @@ private:
   bool writeFrames_;
   bool hasDrop_, surfaceTension_, contactDiagnostics_;
   std::vector<Diagnostics> history_;  // every timeseries row, for the end-of-run metrics
+  RestWatch rest_;                    // fed every row (never at rest without time.rest)
   double impactTime_ = NAN;  // first row with a contact line
   double viscousTimeScale_ = NAN, inertialTimeScale_ = NAN;  // 4 mu / (rho D0^2), U / D0
   bool haveInitial_ = false;

@@ -220,6 +220,12 @@ struct Scene {
 
   std::optional<double> fixedDt;  // empty: adaptive
   double endTime = 1.0;
+  // time.rest: the run ends before endTime once the liquid's kinetic energy has stayed below
+  // restKineticEnergy for restHold of simulated time (checked at each output row), and the
+  // summary's metrics average over that hold (RestWatch). NaN: off, the run goes to endTime.
+  double restKineticEnergy = std::nan("");
+  double restHold = 0.0;
+  bool stopsAtRest() const { return !std::isnan(restKineticEnergy); }
   double outputInterval = 0.01;  // timeseries rows
   double frameInterval = 0.1;    // particle frames in run.h5
   bool writeFrames = true;
