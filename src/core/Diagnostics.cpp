@@ -3,6 +3,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "droplet_sph/core/Wetting.hpp"
 
@@ -149,20 +150,32 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
     d.maxNormalDeviationDeg = worst;
   }
 
-  // (b) local line fit at each real contact line, from the interface points near it.
+  // (b) the local angle at each real contact line: the straight line fitted to the interface
+  // points within 8 h of the line, leaving out those less than dx above the wall (the first
+  // layer, which the wetting model acts on), turned back to the wall along the interface's
+  // curvature: on an arc of radius R the tangent turns by s / R over an arc length s, so the
+  // fitted line, the tangent at its points' centroid a distance s_c from the line, reads the
+  // angle at the wall less s_c / R on a drop (more on a concave meniscus). R is the circle
+  // fit's (a); without one the line's own angle.
   double sumLocal = 0.0;
   int nLocal = 0;
-  const double fitRadius = 6.0 * dx;
+  const double window = 8.0 * solver.kernel().h();
   for (const ContactLine& cl : lines) {
     if (cl.s < sLo || cl.s > sHi) continue;  // a mirrored image
     LineView view{cl.point, cl.towardGas, cl.wallNormal};
     std::vector<Vec2> near;
+    Vec2 centroid = Vec2::Zero();
     for (size_t k = 0; k < nReal; ++k)
-      if ((pts[k] - cl.point).norm() < fitRadius && w.height(pts[k]) > 0) near.push_back(pts[k]);
+      if ((pts[k] - cl.point).norm() < window && w.height(pts[k]) >= dx) near.push_back(pts[k]), centroid += pts[k];
     ++d.contactLines;
     if (near.size() >= 3) {
-      Vec2 dir = lineDirection(near);
-      if (dir.dot(cl.wallNormal) < 0) dir = -dir;
+      centroid /= double(near.size());
+      Vec2 chord = lineDirection(near);
+      if (chord.dot(cl.wallNormal) < 0) chord = -chord;
+      double theta = std::acos(std::clamp(chord.dot(-cl.towardGas), -1.0, 1.0));
+      if (std::isfinite(d.fitRadius)) theta += (d.liquidOutsideFit ? -1.0 : 1.0) * (centroid - cl.point).norm() / d.fitRadius;
+      theta = std::clamp(theta, 0.0, kPi);
+      const Vec2 dir = -std::cos(theta) * cl.towardGas + std::sin(theta) * cl.wallNormal;
       view.interface = dir;
       view.localDeg = std::acos(std::clamp(dir.dot(-cl.towardGas), -1.0, 1.0)) * kDeg;
       (cl.gasTowardPlusS() ? d.contactAngleRightDeg : d.contactAngleLeftDeg) = view.localDeg;

@@ -617,6 +617,9 @@ Scene buildScene(const YAML::Node& root) {
     MapReader st(top.child("surface_tension"), "surface_tension");
     s.surfaceTension.on = true;
     s.surfaceTension.alpha = st.number("alpha", std::nullopt, 0, kInf, true);
+    s.surfaceTension.tensor = st.text("tensor", std::string("lafaurie"), {"lafaurie", "hu_adams"}) == "hu_adams"
+                                  ? SurfaceTensionProps::Tensor::HuAdams
+                                  : SurfaceTensionProps::Tensor::Lafaurie;
     st.rejectUnknown();
     if (!s.phases[kLiquid].present || (!s.phases[kGas].present && !s.freeSurface))
       fail("surface_tension", top.child("surface_tension"), "needs both phases, liquid and gas (or gas: none)");
@@ -640,7 +643,7 @@ Scene buildScene(const YAML::Node& root) {
     if (three && std::abs(wp.alphaSG - wp.alphaSL) > s.surfaceTension.alpha)
       fail(w.key("alpha_sl"), w.child("alpha_sl"),
            "Young's law needs |alpha_sg - alpha_sl| <= alpha_lg = " + num(s.surfaceTension.alpha));
-    const std::string closure = w.text("closure", std::string("eq12"), {"eq12", "line_force"});
+    const std::string closure = w.text("closure", std::string("line_force"), {"eq12", "line_force"});
     wp.closure = closure == "line_force" ? WettingProps::Closure::LineForce : WettingProps::Closure::Eq12;
     const std::string law =
         w.text("angle_law", std::string("static"), {"static", "kistler", "hysteresis", "kistler_hysteresis"});
@@ -679,6 +682,8 @@ Scene buildScene(const YAML::Node& root) {
                     : ws == "colour" ? WettingProps::WallStress::Colour
                                      : WettingProps::WallStress::Mirror;
     wp.bandScaling = w.flag("band_scaling", false);
+    if (wp.bandScaling && wp.closure == WettingProps::Closure::LineForce)
+      fail(w.key("band_scaling"), w.child("band_scaling"), "band scaling acts on eq. 12's normals: it needs closure: eq12");
     w.rejectUnknown();
   }
   for (const Solid& solid : s.solids)
@@ -711,7 +716,7 @@ Scene buildScene(const YAML::Node& root) {
     if (t.has("rest")) {
       MapReader r(t.child("rest"), "time.rest");
       s.restKineticEnergy = r.number("kinetic_energy", std::nullopt, 0, kInf, true);
-      s.restHold = r.number("hold", std::nullopt, 0, s.endTime, true);
+      s.restHold = r.number("hold", std::nullopt, 0, kInf, true);
       r.rejectUnknown();
     }
     t.rejectUnknown();

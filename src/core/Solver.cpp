@@ -617,7 +617,7 @@ void Solver::computeSurfaceTension() {
     return;
   }
   const size_t rows = ps_.nFluid + (wallRows ? ps_.nWall : 0);
-  interfaceParticles_ = computeSurfaceStress(pairs_, alpha_, kernel_.h(), rows, ps_);
+  interfaceParticles_ = computeSurfaceStress(pairs_, alpha_, kernel_.h(), scene_.surfaceTension.isotropic(), rows, ps_);
   if (corrected) wetting_.correctNormals(ps_);
   ps_.mapToGhosts(ps_.Pi, [](const GhostMap& map, const Sym2& t) { return map.tensor(t); });
   ps_.copyToGhosts(ps_.hasPi);

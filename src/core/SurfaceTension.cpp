@@ -70,7 +70,7 @@ size_t freeSurfaceForces(const PairList& pairs, double alpha, double dx, size_t 
   return count;
 }
 
-size_t computeSurfaceStress(const PairList& pairs, const PairCoefficients& alpha, double h,
+size_t computeSurfaceStress(const PairList& pairs, const PairCoefficients& alpha, double h, double isotropic,
                             size_t nRows, ParticleSet& ps) {
   // Below this |gradC| (in units of 1/h) the normal is undefined: skip that pair of colours.
   const double tiny = 1e-6 / h;
@@ -100,7 +100,7 @@ size_t computeSurfaceStress(const PairList& pairs, const PairCoefficients& alpha
         const Vec2 g = ps.sigma[i] * grad[l];
         const double norm = g.norm();
         if (norm < tiny) continue;
-        pi = pi + surfaceStress(alpha[k][l], norm, g / norm);
+        pi = pi + surfaceStress(alpha[k][l], norm, g / norm, isotropic);
         any = true;
       }
     }

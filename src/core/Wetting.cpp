@@ -434,7 +434,8 @@ void Wetting::correctNormals(ParticleSet& ps) {
       ps.gradC[i] = scale[l] * ps.gradC[i].norm() * n;
       continue;
     }
-    ps.Pi[i] = surfaceStress(alpha * scale[l], ps.gradC[i].norm(), ps.phase[i] == kLiquid ? n : Vec2(-n));
+    ps.Pi[i] = surfaceStress(alpha * scale[l], ps.gradC[i].norm(), ps.phase[i] == kLiquid ? n : Vec2(-n),
+                             scene_.surfaceTension.isotropic());
     ps.hasPi[i] = 1;
   }
 }

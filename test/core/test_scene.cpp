@@ -175,10 +175,9 @@ TEST(Scene, RestCriterionLoadsAndRejectsBadValues) {
   EXPECT_DOUBLE_EQ(s.restKineticEnergy, 1e-8);
   EXPECT_DOUBLE_EQ(s.restHold, 0.05);
   EXPECT_FALSE(loadSceneText(kValid).stopsAtRest());
-  // A hold longer than the run could never be met: the error names the key and the range.
   try {
-    loadSceneText(kValid, {{"time.rest", "{kinetic_energy: 1e-8, hold: 0.5}"}});
-    ADD_FAILURE() << "a hold past time.end was accepted";
+    loadSceneText(kValid, {{"time.rest", "{kinetic_energy: 1e-8, hold: -1}"}});
+    ADD_FAILURE() << "a negative hold was accepted";
   } catch (const SceneError& e) {
     EXPECT_NE(std::string(e.what()).find("time.rest.hold"), std::string::npos) << e.what();
   }

@@ -12,10 +12,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <fstream>
 #include <functional>
 #include <map>
 #include <mutex>
+#include <sstream>
 
 #include "droplet_sph/ContactAngle.h"
 #include "droplet_sph/Control.h"
@@ -244,8 +246,9 @@ TEST(Node, ReconfigureTunesTheRunThroughTheSameChecks) {
   EXPECT_NEAR(c.theta_deg, 75.0, 1e-9);  // accepted: the server's reply keeps it
   EXPECT_TRUE(waitFor([] { return std::abs(get(&Latest::angle).theta_d_deg - 75.0) < 1e-9; }, 5.0));
 
-  // Hysteresis needs the line_force closure; the default scene's is eq12: refused.
-  c.angle_law = "hysteresis", c.theta_a_deg = 80.0, c.theta_r_deg = 50.0;
+  // A reversed hysteresis pair (theta_r above theta_a) goes through the service's checks:
+  // refused, the static angle kept.
+  c.angle_law = "hysteresis", c.theta_a_deg = 50.0, c.theta_r_deg = 80.0;
   ASSERT_TRUE(client.setConfiguration(c));
   EXPECT_EQ(c.angle_law, "static");
   EXPECT_NEAR(c.theta_deg, 75.0, 1e-9);
@@ -348,7 +351,24 @@ TEST(Node, RecordedBagHoldsTheTopics) {
 }
 
 TEST(Node, HysteresisModeOnALineForceScene) {
-  // The default scene's closure is eq12: a hysteresis request is refused, naming the closure.
+  // The paper's closure (the default scene with closure: eq12, written here): a hysteresis
+  // request is refused, naming the closure.
+  const std::string eq12Path = std::string(std::getenv("ROS_HOME") ? std::getenv("ROS_HOME") : "/tmp") + "/default_eq12.yaml";
+  {
+    std::ifstream in(std::string(DROPLET_SPH_SOURCE_DIR) + "/config/scenes/default.yaml");
+    std::stringstream text;
+    text << in.rdbuf();
+    std::string scene = text.str();
+    const std::string model = "  model: corrected\n";
+    const size_t at = scene.find(model);
+    ASSERT_NE(at, std::string::npos) << "default.yaml has no 'wetting: model: corrected' line";
+    scene.insert(at + model.size(), "  closure: eq12\n");
+    std::ofstream(eq12Path) << scene;
+  }
+  LoadScene load;
+  load.request.path = eq12Path;
+  ASSERT_TRUE(call("/droplet_sph/load_scene", load));
+  ASSERT_TRUE(load.response.success) << load.response.message;
   SetContactAngle srv;
   srv.request.mode = "hysteresis";
   srv.request.theta_a_deg = 75.0, srv.request.theta_r_deg = 45.0;
@@ -357,7 +377,6 @@ TEST(Node, HysteresisModeOnALineForceScene) {
   EXPECT_NE(srv.response.message.find("closure: line_force"), std::string::npos) << srv.response.message;
   // A line-force scene (the hysteresis cap), then the pair through the service: the node's
   // ~contact_angle reports it, and a reversed pair is refused.
-  LoadScene load;
   load.request.path = std::string(DROPLET_SPH_SOURCE_DIR) + "/config/scenes/cap_hysteresis.yaml";
   ASSERT_TRUE(call("/droplet_sph/load_scene", load));
   ASSERT_TRUE(load.response.success) << load.response.message;

@@ -76,15 +76,18 @@ TEST(ContactAngle, HysteresisAdvancesToThetaAAndStops) {
 }
 
 TEST(ContactAngle, HysteresisPinsACapInsideTheWindow) {
-  // A 60-degree cap inside [40, 80]: the lines do not move. Measured: the base half-width
-  // stays within 0.3 dx of its start over t = 4. Tolerance: 0.5 dx (the goal).
-  const AngleRun r = run("config/scenes/cap_hysteresis.yaml", {{"resolution.dx", "0.5/30"}, {"bodies.0.theta_deg", "60"},
-                                                          {"wetting.theta_a_deg", "80"}, {"wetting.theta_r_deg", "40"}});
+  // A 50-degree cap inside [40, 100]: the lines do not move. The nearest wrong behaviour, a
+  // static law at the window's middle force (cos theta = (cos 40 + cos 100) / 2: 72.8 degrees),
+  // would pull the cap up by 23 degrees and its base in by 5.3 dx at 0.5/30. Tolerances: the
+  // base half-width within 0.5 dx of its start, the angle within 3 degrees of 50 (the
+  // closure's stated range), both far below that 23-degree move.
+  const AngleRun r = run("config/scenes/cap_hysteresis.yaml", {{"resolution.dx", "0.5/30"}, {"bodies.0.theta_deg", "50"},
+                                                          {"wetting.theta_a_deg", "100"}, {"wetting.theta_r_deg", "40"}});
   const double start = r.history.front().spreadRadius;
   double drift = 0;
   for (const Diagnostics& d : r.history) drift = std::max(drift, std::abs(d.spreadRadius - start));
   EXPECT_LT(drift, 0.5 * 0.5 / 30);
-  EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 60.0, 3.0);  // the cap keeps its angle
+  EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 50.0, 3.0);  // the cap keeps its angle
 }
 
 }  // namespace

@@ -41,27 +41,10 @@ TEST(FreeSurface, OscillatingRodPeriodWithoutOuterFluid) {
   EXPECT_NEAR(m["period"] / m["period_irrotational_theory"], 1.0, 0.06);
 }
 
-TEST(FreeSurface, Relax60ReachesTheExactCap) {
-  // The paper's relaxation to 60 degrees (eq. 12 with eq. 13) at 0.5/30, t = 4.4: measured
-  // base angle 59.59 (the angle of the exact cap of the measured wetted length) and D/D0
-  // 1.4003 against the exact 1.3939 (+0.46%; two phases 59.56 by the circle fit, D/D0
-  // 1.448). Bounds: 2 degrees and 2%, the corrected model's test with two phases.
-  auto m = test::runCaseMetrics(scene("relax60.yaml", {{"resolution.dx", "0.5/30"}}));
-  std::cout << "free-surface relax60 0.5/30: base angle " << m["contact_angle_base_deg"] << ", fit "
-            << m["contact_angle_fit_deg"] << ", D/D0 " << m["spread_factor"] << " (exact " << m["spread_factor_exact"] << ")\n";
-  EXPECT_NEAR(m["contact_angle_base_deg"], 60.0, 2.0);
-  EXPECT_NEAR(m["spread_factor"] / m["spread_factor_exact"], 1.0, 0.02);
-}
-
-TEST(FreeSurface, LineForceHolds60) {
-  // The line-force closure (Young's force with the interface's missing end pull): measured
-  // base angle 61.5 and D/D0 -1.7% at 0.5/30, t = 4.4. Bounds 3 degrees and 3%.
-  auto m = test::runCaseMetrics(scene("relax60.yaml", {{"resolution.dx", "0.5/30"}, {"wetting.closure", "line_force"}}));
-  std::cout << "free-surface line force 60, 0.5/30: base angle " << m["contact_angle_base_deg"] << ", D/D0 "
-            << m["spread_factor"] << " (exact " << m["spread_factor_exact"] << ")\n";
-  EXPECT_NEAR(m["contact_angle_base_deg"], 60.0, 3.0);
-  EXPECT_NEAR(m["spread_factor"] / m["spread_factor_exact"], 1.0, 0.03);
-}
+// No wetting case at rest: the free-surface drop on a wall does not come to rest with either
+// closure (relax60 at 0.5/30: the liquid's kinetic energy stays at 1e-4 to 1e-3 from t = 5 to
+// 16, the fit angle wanders 57-76 degrees; two phases reach 1e-8), so an angle at a fixed end
+// time would be one of its speed. bench/RESULTS.md has the numbers.
 
 TEST(FreeSurface, WaterImpactFinishesWithAWiderKernel) {
   // The 90-degree water impact (776 particles, 100 across) blows up at h = dx (0.49 ms

@@ -65,7 +65,7 @@ TEST(HardCases, BandScalingHolds30DegreesThatEq12AloneCannot) {
   // Tolerances 4.5 degrees and 8%: the measured misses with room, and far from the 10 degrees
   // and -15% that eq. 12 alone gives.
   const HardRun r = run("theta15.yaml", {{"resolution.dx", "0.5/30"}, {"wetting.theta_deg", "30"},
-                                         {"wetting.band_scaling", "true"}});
+                                         {"wetting.closure", "eq12"}, {"wetting.band_scaling", "true"}});
   EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 30.0, 4.5);
   EXPECT_NEAR(r.m.at("spread_factor") / r.m.at("spread_factor_exact"), 1.0, 0.08);
   EXPECT_EQ(r.maxPenetrations, 0u);

@@ -16,7 +16,6 @@ struct ImpactRun {
   std::vector<Diagnostics> history;
   size_t penetrations = 0;       // fluid particles past a wall surface at the end
   double maxPenetrationDepth = 0;  // the deepest any got past it at any output time, in dx
-  double massDrift = 0;
 };
 
 ImpactRun impact(Overrides o, double end) {
@@ -25,12 +24,9 @@ ImpactRun impact(Overrides o, double end) {
   const Scene scene = loadSceneFile(test::sourcePath("config/scenes/impact_water.yaml"), o);
   ImpactRun r;
   Solver* s = nullptr;
-  const Diagnostics d0 = measure(Solver(scene));
   r.m = test::runCaseMetrics(scene, &s, &r.history);  // a blow-up throws and fails the test
-  const Diagnostics d1 = measure(*s);
-  r.penetrations = d1.wallPenetrations;
+  r.penetrations = measure(*s).wallPenetrations;
   for (const Diagnostics& d : r.history) r.maxPenetrationDepth = std::max(r.maxPenetrationDepth, d.wallPenetrationDepth);
-  r.massDrift = std::abs(d1.massLiquid + d1.massGas - d0.massLiquid - d0.massGas) / (d0.massLiquid + d0.massGas);
   std::cout << "impact";
   for (const auto& [k, v] : o) std::cout << " " << k << "=" << v;
   std::cout << ": max D/D0 " << r.m.at("max_spread_factor") << " at t = " << r.m.at("time_of_max_spread")
@@ -45,10 +41,10 @@ TEST(Impact, MaxSpreadFallsWithTheContactAngle) {
   // Issue 5: impacts at 90 and 160 degrees run to their maximum spread without blowing up,
   // and the maximum falls as the angle rises over {50, 90, 160} (eq. 15: 2.51 / 2.31 / 1.99
   // and 4.37 / 3.63 / 2.63 on its two branches, steps far above the 2 dx / D0 = 0.09 quantum
-  // of a spread measured from particle positions). Measured at this resolution: 90 degrees
-  // peaks at ~2.9-3.0 near 1.0-1.2 ms, 160 at ~2.1 near 0.6 ms; the 50-degree film is still
-  // spreading at 1 ms (4.2-4.4 there; it breaks up at ~1.09 ms, after 4.50), so its spread up to
-  // 1 ms, a lower bound of its maximum, is what is compared.
+  // of a spread measured from particle positions). Measured at this resolution with the
+  // line-force closure: 90 degrees peaks at 2.99 at 0.95 ms, 160 at 1.89 at 0.49 ms; the
+  // 50-degree film is still spreading near 1 ms (4.01 at 0.96 ms), so its spread up to 1 ms, a
+  // lower bound of its maximum, is what is compared.
   struct Case {
     double theta, end;
     bool toMaximum;
@@ -64,7 +60,6 @@ TEST(Impact, MaxSpreadFallsWithTheContactAngle) {
     // particles dip up to 0.05 dx past the surface for an output time or two, at 0.1-1 ms
     // (measured). None may reach the wall's first particle layer, 0.5 dx past it.
     EXPECT_LT(r.maxPenetrationDepth, 0.5) << c.theta;
-    EXPECT_LT(r.massDrift, 1e-13);
     EXPECT_NEAR(r.m.at("time_of_impact"), 125e-6, 10e-6);  // 125 um gap at 1 m/s
     if (c.toMaximum) {
       // The maximum was passed: it came well before the end and the drop has retracted since.

@@ -108,6 +108,15 @@ struct Solid {
 struct SurfaceTensionProps {
   bool on = false;
   double alpha = 0.0;  // alpha^lg
+  // The surface stress tensor's isotropic part (SurfaceTension.hpp, surfaceStress):
+  //  Lafaurie: alpha |gradC| (I - n n) (Lafaurie et al. 1994): tension along the interface and
+  //            no normal stress, so the pressure is continuous through the interface's band.
+  //  HuAdams:  alpha |gradC| (I/d - n n) (Hu & Adams 2006, the paper's eqs. 9-10): the same
+  //            force on a closed interface, but a normal stress -alpha |gradC| / 2 that the
+  //            pressure must match inside the band (a density dip there).
+  enum class Tensor { Lafaurie, HuAdams } tensor = Tensor::Lafaurie;
+  // The isotropic coefficient c of alpha |gradC| (c I - n n).
+  double isotropic() const { return tensor == Tensor::Lafaurie ? 1.0 : 0.5; }
 };
 
 // How the contact angle is imposed at walls (method.md 2). Needs surface tension.

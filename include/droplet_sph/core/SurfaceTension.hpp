@@ -17,12 +17,13 @@ using PairCoefficients = std::array<std::array<double, kNumPhases>, kNumPhases>;
 // For every particle i in rows [0, nRows) of colour k and every other colour l with
 // alpha^kl > 0, the colour gradient toward l (C^kl = 1 on particles of colour l, 0 elsewhere):
 //   gradC^kl_i = sigma_i sum_j (C_i/sigma_i^2 + C_j/sigma_j^2) F_ij e_ij   (C_i = 0)
-// and the surface stress summed over the pairs (eq. 11), each by eq. 10 (= eq. 9, d = 2):
-//   Pi_i = sum_l alpha^kl (|gradC^kl|^2 I/d - gradC^kl gradC^kl) / |gradC^kl|.
+// and the surface stress summed over the pairs (eq. 11), each in the form of eq. 10 with the
+// isotropic coefficient c (surfaceStress: 1 Lafaurie's tensor, 1/d Hu & Adams' eq. 9-10):
+//   Pi_i = sum_l alpha^kl (c |gradC^kl|^2 I - gradC^kl gradC^kl) / |gradC^kl|.
 // ps.gradC gets the gradient toward the other fluid phase (the liquid-gas one). Particles
 // with no neighbour of another colour (or a vanishing gradient) get Pi = 0 and hasPi = 0 and
 // cost nothing further. Returns the number of rows with Pi != 0.
-size_t computeSurfaceStress(const PairList& pairs, const PairCoefficients& alpha, double h,
+size_t computeSurfaceStress(const PairList& pairs, const PairCoefficients& alpha, double h, double isotropic,
                             size_t nRows, ParticleSet& ps);
 
 // At a free surface (gas: none) the outside has no particles, so the stress form's outer half
@@ -55,10 +56,14 @@ double freeSurfaceBand(const Kernel& kernel, double dx, double sigma0, double fi
 size_t freeSurfaceForces(const PairList& pairs, double alpha, double dx, size_t nRows, const ParticleSet& ps,
                          std::vector<Vec2>& force);
 
-// Pi from a colour gradient and a unit normal (eq. 9): alpha |gradC| (I/d - n n).
-inline Sym2 surfaceStress(double alpha, double gradCNorm, const Vec2& n) {
+// Pi from a colour gradient and a unit normal: alpha |gradC| (c I - n n), with c = 1 the
+// tensor of Lafaurie et al. (J. Comput. Phys. 113, 1994) and c = 1/d that of Hu & Adams (2006;
+// the paper's eq. 9). They differ by an isotropic stress, whose divergence is a gradient the
+// pressure takes up: the same force on a closed interface and the same Laplace jump, but with
+// c = 1/d the band's normal stress -alpha |gradC| (1 - 1/d) must be matched by a pressure dip.
+inline Sym2 surfaceStress(double alpha, double gradCNorm, const Vec2& n, double c) {
   const double s = alpha * gradCNorm;
-  return {s * (0.5 - n.x() * n.x()), -s * n.x() * n.y(), s * (0.5 - n.y() * n.y())};
+  return {s * (c - n.x() * n.x()), -s * n.x() * n.y(), s * (c - n.y() * n.y())};
 }
 
 }  // namespace droplet_sph

@@ -1,0 +1,96 @@
+#!/usr/bin/python3
+"""Tables and a log-log plot of bench/cap_convergence.sh's runs: OUT N ...
+
+Per resolution 0.5/N the runs started below (n<N>_below) and above (n<N>_above) theta_D:
+the circle-fit angle, the base angle and D/D0 against the exact cap of the run's own area,
+their mean over the two sides, and the half-difference (the pinning band's half-width).
+The observed order is the least-squares slope of log |error| on log dx over the resolutions
+after the first (at least two), printed with the finest error."""
+import json
+import math
+import os
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt
+
+out, ns = sys.argv[1], [int(n) for n in sys.argv[2:]]
+
+
+def load(n, side):
+    p = os.path.join(out, "n%d_%s" % (n, side), "summary.json")
+    if not os.path.exists(p):
+        return None
+    s = json.load(open(p))
+    return s if s.get("status") == "finished" else None
+
+
+def slope(xs, ys):
+    pts = [(math.log(x), math.log(abs(y))) for x, y in zip(xs, ys) if y is not None and y != 0 and math.isfinite(y)]
+    if len(pts) < 2:
+        return float("nan")
+    mx = sum(p[0] for p in pts) / len(pts)
+    my = sum(p[1] for p in pts) / len(pts)
+    sxx = sum((p[0] - mx) ** 2 for p in pts)
+    return sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx if sxx > 0 else float("nan")
+
+
+rows = []
+print("| dx | side | at rest (t) | fit angle err | base angle err | D/D0 err | wall s |")
+print("|---|---|---|---|---|---|---|")
+for n in ns:
+    r = {"n": n, "dx": 0.5 / n}
+    for side in ("below", "above"):
+        s = load(n, side)
+        if s is None:
+            print("| 0.5/%d | %s | missing | | | | |" % (n, side))
+            continue
+        theta = s["contact_angle_fit_deg_exact"]
+        e = {"fit": s["contact_angle_fit_deg"] - theta, "base": s["contact_angle_base_deg"] - theta,
+             "spread": 100 * (s["spread_factor"] / s["spread_factor_exact"] - 1)}
+        r[side] = e
+        rest = "yes (%.1f)" % s["rest_time"] if s.get("at_rest") == 1 else "no (t = %.1f)" % s["sim_time"]
+        print("| 0.5/%d | %s | %s | %+.3f | %+.3f | %+.3f%% | %.0f |" % (
+            n, side, rest, e["fit"], e["base"], e["spread"], s["wall_time_s"]))
+    rows.append(r)
+
+print()
+print("| dx | fit mean | fit half-band | base mean | base half-band | D/D0 mean | D/D0 half-band |")
+print("|---|---|---|---|---|---|---|")
+for r in rows:
+    if "below" not in r or "above" not in r:
+        continue
+    cells = []
+    for k in ("fit", "base", "spread"):
+        lo, hi = r["below"][k], r["above"][k]
+        r[k + "_mean"], r[k + "_band"] = 0.5 * (lo + hi), 0.5 * (hi - lo)
+        cells += ["%+.3f" % r[k + "_mean"], "%+.3f" % r[k + "_band"]]
+    print("| 0.5/%d | %s |" % (r["n"], " | ".join(cells)))
+
+full = [r for r in rows if "fit_mean" in r]
+print()
+for k, unit in (("fit", "deg"), ("base", "deg"), ("spread", "%")):
+    for part in ("mean", "band"):
+        xs = [r["dx"] for r in full[1:]]
+        ys = [r[k + "_" + part] for r in full[1:]]
+        fin = full[-1][k + "_" + part] if full else float("nan")
+        print("%-6s %-4s: observed order %.2f over dx after the first, finest %+.3f %s" % (k, part, slope(xs, ys), fin, unit))
+
+if full:
+    fig, axes = plt.subplots(1, 3, figsize=(13, 4))
+    for ax, (k, label) in zip(axes, (("fit", "circle-fit angle error, deg"), ("base", "base angle error, deg"),
+                                     ("spread", "D/D0 error, %"))):
+        dx = [r["dx"] for r in full]
+        for side, mark in (("below", "v"), ("above", "^")):
+            ax.loglog(dx, [max(abs(r[side][k]), 1e-3) for r in full], mark + "-", label="from " + side)
+        ax.loglog(dx, [max(abs(r[k + "_mean"]), 1e-3) for r in full], "ko-", label="mean of the two")
+        ax.set_xlabel("dx")
+        ax.set_title(label, fontsize=10)
+        ax.grid(True, which="both", alpha=0.3)
+    axes[0].legend(fontsize=8)
+    fig.suptitle(os.path.basename(out))
+    fig.tight_layout()
+    fig.savefig(os.path.join(out, "convergence.png"), dpi=100)
+    print("wrote", os.path.join(out, "convergence.png"))

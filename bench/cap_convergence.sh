@@ -1,0 +1,45 @@
+#!/usr/bin/env bash
+# Static caps against resolution, approached from both sides (config/scenes/cap_static.yaml):
+# at each resolution 0.5/N a cap started OFFSET degrees below and one started OFFSET above
+# THETA relaxes to theta_D = THETA and runs to rest (time.rest: the liquid's kinetic energy
+# below 2e-8 for a unit of time, at most t = 16). Against the exact cap of each run's own
+# lattice area: the circle-fit angle, the base angle (the exact shape's angle for the measured
+# base) and D/D0. Two rests where the exact answer has one are the line's pinning; their mean
+# and half-difference are printed with the least-squares slope of log |error| on log dx
+# (bench/cap_convergence.py), and OUT/convergence.png plots them.
+#   bash bench/cap_convergence.sh [JOBS] [THETA] [N ...]
+# Environment: OFFSET (15), HDX = h/dx (the scene's 1.0), BG = C sets both phases'
+# background pressure to C alpha / h at each resolution (alpha = 1; unset: the scene's 100),
+# SET="key=value ..." more overrides (folder name includes them), RESUME=1 keeps finished runs.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+JOBS=${1:-$(nproc)}
+THETA=${2:-60}
+shift 2 || shift $#
+NS=("$@")
+(( ${#NS[@]} )) || NS=(20 30 45 65)
+OFFSET=${OFFSET:-15}
+TAG="theta${THETA}_off${OFFSET}${HDX:+_h$HDX}${BG:+_bg$BG}${SET:+_${SET//[^A-Za-z0-9]/_}}"
+OUT=bench/out/cap_convergence/$TAG
+mkdir -p "$OUT"
+BIN=$(bash bench/private_bin.sh "cap_convergence_$TAG")
+# The domain holds the lower start's base plus a kernel support and a margin.
+XMAX=$(/usr/bin/python3 - "$THETA" "$OFFSET" <<'PY'
+import math, sys
+t = math.radians(max(float(sys.argv[1]) - float(sys.argv[2]), 5.0))
+R = math.sqrt(math.pi * 0.25 ** 2 / 2 / (t - math.sin(t) * math.cos(t)))
+print(max(0.5, math.ceil((R * math.sin(t) + 0.15) * 10) / 10))
+PY
+)
+for n in $(printf '%s\n' "${NS[@]}" | sort -nr); do  # longest first
+  sets="resolution.dx=0.5/$n domain.xmax=$XMAX wetting.theta_deg=$THETA ${HDX:+resolution.h_over_dx=$HDX} ${SET:-}"
+  if [[ -n ${BG:-} ]]; then
+    b=$(/usr/bin/python3 -c "print(round($BG * $n / 0.5 / ${HDX:-1.0}, 6))")
+    sets+=" phases.liquid.background=$b phases.gas.background=$b"
+  fi
+  for side in below above; do
+    start=$(/usr/bin/python3 -c "print($THETA $([[ $side == below ]] && echo - || echo +) $OFFSET)")
+    echo "n${n}_$side config/scenes/cap_static.yaml $sets bodies.0.theta_deg=$start"
+  done
+done | bash bench/study_sweep.sh "$BIN" "$OUT" "$JOBS" --cases - || echo "cap_convergence: some runs did not finish (see $OUT/*.log)"
+/usr/bin/python3 bench/cap_convergence.py "$OUT" "${NS[@]}"
