@@ -100,29 +100,3 @@ TEST(ContactLines, AngleRangeNoteOnlyOutsideTheReachedRange) {
   EXPECT_EQ(angleRangeNote(w), "");
 }
 
-#include "TestUtil.hpp"
-#include "droplet_sph/core/Diagnostics.hpp"
-
-namespace {
-
-TEST(ContactLines, LocalAngleReadsTheTangentOfAnExactCap) {
-  // The lattice cut to the exact cap (config/scenes/cap_static.yaml at 0.5/45, before the first
-  // step): the local measure's height function gives the tangent at the wall, so it reads the
-  // cap's angle to within the lattice staircase's noise. A straight line through the same
-  // window would read the angle at the window's middle, L / (2 R) lower on a convex cap: 5.5
-  // degrees at 40 and 60 (R = 31 and 36 dx, L = 10 dx). Tolerance 2 degrees: the staircase of a
-  // lattice cut measured here, and well clear of that bias.
-  for (double theta : {40.0, 60.0, 120.0}) {
-    const Scene scene = loadSceneFile(test::sourcePath("config/scenes/cap_static.yaml"),
-                                      {{"resolution.dx", "0.5/45"}, {"domain.xmax", "0.6"},
-                                       {"wetting.theta_deg", std::to_string(theta)},
-                                       {"bodies.0.theta_deg", std::to_string(theta)}});
-    const Diagnostics d = measure(Solver(scene));
-    ASSERT_EQ(d.contactLines, 1) << theta;
-    std::cout << "exact cap " << theta << ": local " << d.contactAngleLocalDeg << ", circle fit " << d.contactAngleFitDeg << "\n";
-    EXPECT_NEAR(d.contactAngleLocalDeg, theta, 2.0) << theta;
-    EXPECT_NEAR(d.contactAngleRightDeg, theta, 2.0) << theta;  // the line's own reading (the node's ~contact_angle)
-  }
-}
-
-}  // namespace

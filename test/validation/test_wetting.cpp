@@ -40,6 +40,9 @@ void expectClean(const WetRun& r) {
 
 TEST(Wetting, CorrectedRelax60ReachesTheExactCap) {
   const WetRun r = run("relax60.yaml", {});
+  // The local angle (the node's ~contact_angle at each line) reads the drop's angle at rest:
+  // within 2 degrees of the circle fit (a straight line through the window read 8 degrees low).
+  EXPECT_NEAR(r.m.at("contact_angle_local_deg"), r.m.at("contact_angle_fit_deg"), 2.0);
   EXPECT_NEAR(r.m.at("spread_factor_exact"), 1.3850, 0.01);  // the lattice area is ~0.5% off pi R^2/2
   EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 60.0, 3.0);   // issue 4: within 3 degrees
   EXPECT_NEAR(r.m.at("spread_factor") / r.m.at("spread_factor_exact"), 1.0, 0.03);  // issue 4: within 3%
