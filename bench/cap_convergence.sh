@@ -1,8 +1,8 @@
 #!/usr/bin/env bash
 # Static caps against resolution, approached from both sides (config/scenes/cap_static.yaml):
 # at each resolution 0.5/N a cap started OFFSET degrees below and one started OFFSET above
-# THETA relaxes to theta_D = THETA and runs to rest (time.rest: the liquid's kinetic energy
-# below 2e-8 for a unit of time, at most t = 16). Against the exact cap of each run's own
+# THETA relaxes to theta_D = THETA and runs to rest (time.rest: the liquid's kinetic energy,
+# averaged over a unit of time, below 2e-8; at most t = 16). Against the exact cap of each run's own
 # lattice area: the circle-fit angle, the base angle (the exact shape's angle for the measured
 # base) and D/D0. Two rests where the exact answer has one are the line's pinning; their mean
 # and half-difference are printed with the least-squares slope of log |error| on log dx

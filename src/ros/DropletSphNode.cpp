@@ -180,7 +180,7 @@ void DropletSphNode::solverLoop() {
       } catch (const std::exception& e) {
         lastError_ = e.what();
       }
-      if ((state_ == State::Running || stepBudget_ > 0) && solver_->time() >= scene_.endTime)
+      if ((state_ == State::Running || stepBudget_ > 0) && reachedEnd())
         state_ = State::Finished, stepBudget_ = 0;
       stepping = state_ == State::Running ||
                  (stepBudget_ > 0 && state_ != State::Finished && state_ != State::Failed);
@@ -219,7 +219,7 @@ void DropletSphNode::solverLoop() {
       }
       std::lock_guard<std::mutex> lock(mutex_);
       if (stepBudget_ > 0 && --stepBudget_ == 0 && state_ != State::Failed) state_ = State::Paused;
-      if (solver_->time() >= scene_.endTime && state_ == State::Running) {
+      if (reachedEnd() && state_ == State::Running) {
         state_ = State::Finished;
         if (recorder_) {
           try {

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The CLI with theta_D = 15 degrees (outside the range the corrected model reaches): the run
+# The CLI with theta_D = 15 degrees (outside the range the line-force closure reaches): the run
 # must still succeed, and print the one-line note naming the value and the range.
 set -u
 run=$1; scene=$2; out=$3
@@ -8,5 +8,5 @@ rm -rf "$out"
 rc=$?
 cat "$out.stderr"
 [[ $rc == 0 ]] || { echo "expected exit code 0, got $rc"; exit 1; }
-grep -qF "note: theta_D = 15 degrees is outside [45, 135]" "$out.stderr" || { echo "no angle-range note"; exit 1; }
+grep -qF "note: theta_D = 15 degrees is outside [30, 160]" "$out.stderr" || { echo "no angle-range note"; exit 1; }
 echo "angle note printed"

@@ -185,20 +185,26 @@ TEST(Scene, RestCriterionLoadsAndRejectsBadValues) {
   EXPECT_THROW(loadSceneText(kValid, {{"time.rest", "{kinetic_energy: 1e-8, hold: 0.05, tol: 1}"}}), SceneError);
 }
 
-TEST(Analysis, RestWatchNeedsTheWholeHoldBelowTheThreshold) {
+TEST(Analysis, RestWatchNeedsTheHoldsMeanBelowTheThreshold) {
   RestWatch w(1.0, 0.5);
-  w.add(0.0, 2.0);
-  w.add(0.2, 0.5);  // below from 0.2 on
-  w.add(0.6, 0.5);
-  EXPECT_FALSE(w.atRest());  // 0.4 below, hold 0.5
-  w.add(0.7, 1.5);           // a rise restarts the stretch
-  w.add(1.0, 0.9);
-  w.add(1.4, 0.9);
+  w.add(0.0, 4.0);
+  w.add(0.25, 0.5);
+  w.add(0.5, 0.5);
+  EXPECT_FALSE(w.atRest());  // mean over [0, 0.5] 1.67
+  w.add(0.75, 0.5);          // [0.25, 0.75]: 0.5
+  EXPECT_TRUE(w.atRest());
+  EXPECT_DOUBLE_EQ(w.since(), 0.25);
+  w.add(1.0, 2.5);  // a spike: [0.5, 1.0] has mean 1.17
   EXPECT_FALSE(w.atRest());
-  EXPECT_DOUBLE_EQ(w.since(), 1.0);
-  w.add(1.5, 0.9);
+  w.add(1.25, 0.0);  // [0.75, 1.25]: 1.0, not below
+  EXPECT_FALSE(w.atRest());
+  w.add(1.5, 0.0);  // [1.0, 1.5]: 0.83
   EXPECT_TRUE(w.atRest());
   EXPECT_DOUBLE_EQ(w.since(), 1.0);
+  RestWatch short_(1.0, 0.5);
+  short_.add(0.0, 0.0);
+  short_.add(0.4, 0.0);
+  EXPECT_FALSE(short_.atRest());  // the rows span less than the hold
 }
 
 }  // namespace

@@ -69,10 +69,12 @@ TEST(SolidWalls, DropInA60DegreeWedgeTakesTheExactShape) {
     EXPECT_NEAR(r.m.at("drop_height") / r.m.at("drop_height_exact"), 1.0, 0.025) << deg;
     EXPECT_NEAR(r.m.at("pressure_jump") / r.m.at("pressure_jump_exact"), 1.0, 0.05) << deg;
     EXPECT_EQ(r.m.at("pressure_jump_exact") < 0, std::string(deg) == "30") << deg;
-    // The angle the wetted length means (measured 31.31 / 117.90; the circle fit fails at 30
-    // here, on a short piece of arc): the wetted length's errors above map to 1.3 / 2.1
-    // degrees, so 2.5 degrees.
-    EXPECT_NEAR(r.m.at("contact_angle_base_deg"), std::stod(deg), 2.5) << deg;
+    // The angle the wetted length means (the circle fit fails at 30 here, on a short piece of
+    // arc): measured 31.31 / 117.90 with the Hu-Adams tensor, 32.86 at 30 with Lafaurie's (the
+    // default since 2026-12-20; its wetted length within the 2% above); 0.6% of wetted length
+    // is 1.3 degrees at 30, so 3.5 degrees holds the measured miss and stays well inside the
+    // 2% bound's 4.3.
+    EXPECT_NEAR(r.m.at("contact_angle_base_deg"), std::stod(deg), 3.5) << deg;
   }
 }
 

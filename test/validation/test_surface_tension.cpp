@@ -37,19 +37,29 @@ TEST(SurfaceTension, LaplaceJumpDensityRatio1000) {
   EXPECT_LT(std::abs(err), 0.10);  // issue 3: within 10% at ratio 1000
 }
 
-TEST(SurfaceTension, LaplaceErrorDecreasesWhenDxIsHalved) {
-  auto coarse = test::runCaseMetrics(scene("laplace.yaml", {{"resolution.dx", "1/20"}, {"time.end", "1.5"}}));
-  auto fine = test::runCaseMetrics(scene("laplace.yaml", {{"resolution.dx", "1/40"}, {"time.end", "1.5"}}));
-  const double eCoarse = std::abs(coarse["pressure_jump"] / 4.0 - 1), eFine = std::abs(fine["pressure_jump"] / 4.0 - 1);
-  std::cout << "laplace error dx 1/20: " << eCoarse << ", dx 1/40: " << eFine << "\n";
-  EXPECT_LT(eFine, 0.5 * eCoarse);  // at least first order
+TEST(SurfaceTension, LaplaceErrorFallsAtEachRefinement) {
+  // The static drop R = 0.25 at 5, 10 and 20 particles per radius (dx 1/20, 1/40, 1/80,
+  // h = 1.3 dx) against alpha / R. Measured with Lafaurie's tensor (the default): +4.16, +1.02,
+  // +0.12%; with the paper's (hu_adams) +3.96, +0.26, -1.41%, a sign change, which the sign
+  // check below refuses. Each halving of dx must at least halve the error (first order; the
+  // measured ratios are 0.25 and 0.12) with the error keeping its sign.
+  double last = 0.0;
+  for (const char* dx : {"1/20", "1/40", "1/80"}) {
+    auto m = test::runCaseMetrics(scene("laplace.yaml", {{"resolution.dx", dx}, {"time.end", "1.5"}}));
+    const double err = m["pressure_jump"] / m["pressure_jump_exact"] - 1;
+    std::cout << "laplace dx " << dx << ": jump " << m["pressure_jump"] << " (error " << err << ")\n";
+    if (last != 0.0) {
+      EXPECT_GT(err * last, 0.0) << dx << ": the error changed sign";
+      EXPECT_LT(std::abs(err), 0.5 * std::abs(last)) << dx;
+    }
+    last = err;
+  }
 }
 
 TEST(SurfaceTension, FlatInterfaceFeelsNoForce) {
-  // A liquid layer under gas, periodic in x, walls top and bottom, no gravity. The normal
-  // stress dip at the interface (Pi_yy = -alpha |gradC| / 2) makes an acoustic transient as
-  // the pressure adjusts to it; then the flat interface must stay at rest with equal
-  // pressure on both sides. A spurious tangential or net normal force would keep a flow going.
+  // A liquid layer under gas, periodic in x, walls top and bottom, no gravity: the flat
+  // interface must stay at rest with equal pressure on both sides. A spurious tangential or
+  // net normal force would keep a flow going.
   const std::string yaml = R"(
 name: flat_interface
 domain: {xmin: 0, xmax: 0.5, ymin: 0, ymax: 0.5}
@@ -63,30 +73,36 @@ bodies: [{shape: box, phase: liquid, min: [0, 0], max: [0.5, 0.25]}]
 surface_tension: {alpha: 1}
 time: {dt: adaptive, end: 3}
 )";
-  Solver s(loadSceneText(yaml));
-  ASSERT_GT(s.interfaceParticles(), 0u);  // the interface carries stress: not vacuous
-  auto state = [&] {
-    const ParticleSet& ps = s.particles();
-    double vmax = 0, pl = 0, pg = 0, nl = 0, ng = 0;
-    for (size_t i = 0; i < ps.nFluid; ++i) {
-      vmax = std::max(vmax, ps.v[i].norm());
-      if (ps.r[i].y() > 0.05 && ps.r[i].y() < 0.15) pl += ps.p[i], nl += 1;
-      if (ps.r[i].y() > 0.35 && ps.r[i].y() < 0.45) pg += ps.p[i], ng += 1;
-    }
-    return std::pair<double, double>{vmax, pl / nl - pg / ng};
-  };
-  test::runTo(s, 0.5);
-  const auto early = state();
-  test::runTo(s, 3.0);
-  const auto late = state();
-  std::cout << "flat interface: max |v| " << early.first << " at t = 0.5, " << late.first
-            << " at t = 3; p_liquid - p_gas " << late.second << "\n";
-  // Measured: 2.2e-3 -> 9.3e-6 and dp 2.0e-3. Bounds: the transient has decayed by more than
-  // 100x, |v| < 1e-4 (5e-5 of the capillary velocity sqrt(alpha/(rho L)) = 2), and the
-  // pressure difference is < 0.005, 0.1% of a drop's Laplace jump alpha/R = 4 at this size.
-  EXPECT_LT(late.first, 0.01 * early.first);
-  EXPECT_LT(late.first, 1e-4);
-  EXPECT_LT(std::abs(late.second), 5e-3);
+  // Lafaurie's tensor (the default) has no normal stress: the flat band needs no pressure dip
+  // and nothing moves from the start (measured |v| 1e-13, round-off). The paper's tensor's
+  // normal stress -alpha |gradC| / 2 makes an acoustic transient as the pressure adjusts to it
+  // (measured 2.2e-3 -> 9.3e-6 and dp 2.0e-3): it must decay by more than 100x.
+  for (const char* tensor : {"lafaurie", "hu_adams"}) {
+    Solver s(loadSceneText(yaml, {{"surface_tension.tensor", tensor}}));
+    ASSERT_GT(s.interfaceParticles(), 0u);  // the interface carries stress: not vacuous
+    auto state = [&] {
+      const ParticleSet& ps = s.particles();
+      double vmax = 0, pl = 0, pg = 0, nl = 0, ng = 0;
+      for (size_t i = 0; i < ps.nFluid; ++i) {
+        vmax = std::max(vmax, ps.v[i].norm());
+        if (ps.r[i].y() > 0.05 && ps.r[i].y() < 0.15) pl += ps.p[i], nl += 1;
+        if (ps.r[i].y() > 0.35 && ps.r[i].y() < 0.45) pg += ps.p[i], ng += 1;
+      }
+      return std::pair<double, double>{vmax, pl / nl - pg / ng};
+    };
+    test::runTo(s, 0.5);
+    const auto early = state();
+    test::runTo(s, 3.0);
+    const auto late = state();
+    std::cout << "flat interface (" << tensor << "): max |v| " << early.first << " at t = 0.5, " << late.first
+              << " at t = 3; p_liquid - p_gas " << late.second << "\n";
+    // Bounds: |v| < 1e-4 (5e-5 of the capillary velocity sqrt(alpha/(rho L)) = 2), and the
+    // pressure difference is < 0.005, 0.1% of a drop's Laplace jump alpha/R = 4 at this size;
+    // with the paper's tensor the transient has also decayed by more than 100x.
+    if (std::string(tensor) == "hu_adams") EXPECT_LT(late.first, 0.01 * early.first);
+    EXPECT_LT(late.first, 1e-4) << tensor;
+    EXPECT_LT(std::abs(late.second), 5e-3) << tensor;
+  }
 }
 
 TEST(SurfaceTension, OscillatingRodPeriod) {

@@ -3,6 +3,7 @@
 #pragma once
 #include <cmath>
 #include <complex>
+#include <deque>
 #include <string>
 #include <utility>
 #include <vector>
@@ -98,22 +99,27 @@ double maxSpreadEq15(double We, double Re, double theta, bool thinFilm);
 double targetContactAngle(const Scene& scene);
 
 // Rest judged by the kinetic energy (a drop still moving has an error of its speed, not of the
-// scheme): fed the liquid's kinetic energy at each output time, at rest once it has stayed
-// below `threshold` for `hold` of simulated time; since() is when that stretch began.
+// scheme): fed the liquid's kinetic energy at each output time, at rest once its mean over the
+// last `hold` of simulated time is below `threshold` (a mean, so that the spurious currents'
+// spikes do not restart the count); since() is where that window starts.
 class RestWatch {
 public:
   RestWatch(double threshold, double hold) : threshold_(threshold), hold_(hold) {}
   void add(double time, double kineticEnergy) {
-    if (!(kineticEnergy < threshold_)) since_ = std::nan("");
-    else if (std::isnan(since_)) since_ = time;
-    last_ = time;
+    rows_.emplace_back(time, kineticEnergy);
+    sum_ += kineticEnergy;
+    // Keep the rows of the last hold (the oldest one at or before time - hold).
+    while (rows_.size() > 1 && rows_[1].first <= time - hold_) sum_ -= rows_.front().second, rows_.pop_front();
   }
-  bool atRest() const { return !std::isnan(since_) && last_ - since_ >= hold_; }
-  double since() const { return since_; }
+  bool atRest() const {
+    return !rows_.empty() && rows_.back().first - rows_.front().first >= hold_ && sum_ / rows_.size() < threshold_;
+  }
+  double since() const { return rows_.empty() ? std::nan("") : rows_.front().first; }
 
 private:
   double threshold_, hold_;
-  double since_ = std::nan(""), last_ = std::nan("");
+  std::deque<std::pair<double, double>> rows_;  // (time, kinetic energy) over the last hold
+  double sum_ = 0.0;
 };
 
 // Where the end-of-run averages start: with time.rest, the rest stretch of a run that ended at

@@ -52,7 +52,7 @@ struct Diagnostics {
   int wettedWall = -1;               // index into sceneWalls(scene)
   int contactLines = 0;              // on the wetted wall, inside the domain
   double contactAngleFitDeg = NAN;   // (a) circle fit to the interface above the wall band
-  double contactAngleLocalDeg = NAN; // (b) line fit near the triple point, mean of the lines
+  double contactAngleLocalDeg = NAN; // (b) the interface's angle at the wall near each line, mean of the lines
   double contactAngleLeftDeg = NAN, contactAngleRightDeg = NAN;  // (b) per line (low / high s)
   double thetaDDeg = NAN;            // theta_D the corrected model applies (NaN for other models;
                                      // hysteresis laws: the mean of the contact lines')

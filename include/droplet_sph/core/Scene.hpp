@@ -229,8 +229,8 @@ struct Scene {
 
   std::optional<double> fixedDt;  // empty: adaptive
   double endTime = 1.0;
-  // time.rest: the run ends before endTime once the liquid's kinetic energy has stayed below
-  // restKineticEnergy for restHold of simulated time (checked at each output row), and the
+  // time.rest: the run ends before endTime once the liquid's kinetic energy, averaged over the
+  // last restHold of simulated time (the output rows), is below restKineticEnergy, and the
   // summary's metrics average over that hold (RestWatch). NaN: off, the run goes to endTime.
   double restKineticEnergy = std::nan("");
   double restHold = 0.0;

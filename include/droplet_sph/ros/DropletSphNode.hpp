@@ -54,6 +54,8 @@ private:
   };
 
   void solverLoop();
+  // The run's end: the scene's end time or, with time.rest and a record (~output_dir), rest.
+  bool reachedEnd() const { return solver_->time() >= scene_.endTime || (recorder_ && recorder_->atRest()); }
   void takeSnapshot(State state, const std::string& error);
   void onPublish(const ros::WallTimerEvent&);
   // Publishers, services, the reconfigure server and the static transform, with the master.
