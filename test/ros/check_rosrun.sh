@@ -68,7 +68,7 @@ echo "check_rosrun: a recording killed by SIGKILL was recovered by rosbag reinde
 # the step-40 checkpoint, takes 10 steps and saves a snapshot, which must equal the CLI's
 # step-50 frame to the last bit.
 RUN=$DEVEL/lib/droplet_sph/droplet_sph_run
-"$RUN" "$SRC/config/scenes/default.yaml" --out "$WORK/cli" --end-time 0.0035 --checkpoint-every 0.0014 \
+"$RUN" "$SRC/config/scenes/default.yaml" --out "$WORK/cli" --end-time 0.0035 --checkpoint-every 0.0014 --set time.dt=7e-5 \
   --set output.frame_interval=0.0007 --threads 1 > "$WORK/cli.log" 2>&1 || fail "CLI run failed: $(tail -3 "$WORK/cli.log")"
 call() { in_env "$DEVEL/setup.bash" "rosservice call /droplet_sph_node/$1 \"$2\""; }
 call control "{command: pause}" > /dev/null

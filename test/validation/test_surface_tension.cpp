@@ -99,7 +99,9 @@ time: {dt: adaptive, end: 3}
     // Bounds: |v| < 1e-4 (5e-5 of the capillary velocity sqrt(alpha/(rho L)) = 2), and the
     // pressure difference is < 0.005, 0.1% of a drop's Laplace jump alpha/R = 4 at this size;
     // with the paper's tensor the transient has also decayed by more than 100x.
-    if (std::string(tensor) == "hu_adams") EXPECT_LT(late.first, 0.01 * early.first);
+    if (std::string(tensor) == "hu_adams") {
+      EXPECT_LT(late.first, 0.01 * early.first);
+    }
     EXPECT_LT(late.first, 1e-4) << tensor;
     EXPECT_LT(std::abs(late.second), 5e-3) << tensor;
   }
