@@ -2,7 +2,7 @@
 # force at the lines, the default closure) at the test resolution dx = 0.5/45 (about 2,000
 # fluid particles). A half drop R = 0.25 starts at 90 degrees on a no-slip wall and relaxes to
 # theta_D = 60, run to rest (the liquid's kinetic energy averaged over a unit of time below
-# 1e-7; at most t = 12); the exact equilibrium cap has D/D0 = 1.3850 (height 0.1999, radius
+# 5e-8; at most t = 12); the exact equilibrium cap has D/D0 = 1.3850 (height 0.1999, radius
 # 0.3998; 1.3786 for the lattice's area). For the paper's resolution use
 # config/scenes/relax60.yaml (dx = 0.5/65).
 name: default_relax60
@@ -21,5 +21,5 @@ wetting:
   theta_deg: 60
   alpha_sl: 0.5
   alpha_sg: 1.0
-time: {dt: adaptive, end: 12.0, rest: {kinetic_energy: 1.0e-7, hold: 1.0}}
+time: {dt: adaptive, end: 12.0, rest: {kinetic_energy: 5.0e-8, hold: 1.0}}
 output: {interval: 0.02, frame_interval: 0.2}
