@@ -74,17 +74,36 @@ TEST(Impact, MaxSpreadFallsWithTheContactAngle) {
 TEST(Impact, KistlerRaisesThetaDWhileTheLineAdvances) {
   // Issue 5: while the line advances, Kistler's law gives theta_D = f_H(Ca + f_H^-1(theta_e))
   // > theta_e; at rest or receding, theta_e. The water impact spreads at ~1 m/s (Ca ~ 0.016,
-  // theta_D ~ 100 degrees around theta_e = 90).
-  const double thetaE = 90.0;
+  // theta_D ~ 100 degrees around theta_e = 90). The applied theta_D is checked against eq. 16
+  // evaluated on a speed measured here, independently of the solver's filter: the
+  // least-squares slope of the recorded base half-width (run.h5's spread_radius, every 5 us)
+  // over the same window.
+  const double thetaE = 90.0, window = 4e-5;
   const ImpactRun r = impact({{"wetting.angle_law", "kistler"},
                               {"wetting.theta_e_deg", std::to_string(thetaE)},
-                              {"wetting.speed_window", "4e-5"}},
+                              {"wetting.speed_window", std::to_string(window)}},
                              0.5e-3);
   EXPECT_LT(r.maxPenetrationDepth, 0.5);  // as above
-  int advancing = 0, raised = 0;
-  for (const Diagnostics& d : r.history) {
-    const double expect = kistlerAngle(d.contactLineCapillaryNumber, thetaE * kPi / 180) * 180 / kPi;
-    EXPECT_NEAR(d.thetaDDeg, expect, 1e-9) << "t " << d.time;  // the law applied is eq. 16
+  const Scene water = loadSceneFile(test::sourcePath("config/scenes/impact_water.yaml"));
+  const double mu = water.phases[kLiquid].mu, alpha = water.surfaceTension.alpha;
+  int advancing = 0, raised = 0, compared = 0;
+  double sumDiff = 0.0, sumRaise = 0.0;
+  for (size_t i = 0; i < r.history.size(); ++i) {
+    const Diagnostics& d = r.history[i];
+    // The rows of the last window, all with a base.
+    double st = 0, sr = 0, stt = 0, str = 0;
+    int n = 0;
+    bool whole = d.time - window >= r.m.at("time_of_impact");
+    for (size_t k = 0; k <= i && whole; ++k) {
+      const Diagnostics& e = r.history[i - k];
+      if (e.time <= d.time - window) break;
+      if (!std::isfinite(e.spreadRadius)) whole = false;
+      st += e.time, sr += e.spreadRadius, stt += e.time * e.time, str += e.time * e.spreadRadius, ++n;
+    }
+    if (!whole || n < 5 || !std::isfinite(d.thetaDDeg)) continue;
+    const double U = (n * str - st * sr) / (n * stt - st * st);
+    const double expect = U > 0 ? kistlerAngle(mu * U / alpha, thetaE * kPi / 180) * 180 / kPi : thetaE;
+    sumDiff += std::abs(d.thetaDDeg - expect), sumRaise += std::abs(expect - thetaE), ++compared;
     if (d.contactLineSpeed > 0.0) {
       ++advancing;
       EXPECT_GT(d.thetaDDeg, thetaE);
@@ -93,6 +112,16 @@ TEST(Impact, KistlerRaisesThetaDWhileTheLineAdvances) {
       EXPECT_EQ(d.thetaDDeg, thetaE);
     }
   }
+  const double meanDiff = sumDiff / std::max(compared, 1), meanRaise = sumRaise / std::max(compared, 1);
+  std::cout << "kistler: " << compared << " rows compared, mean |theta_D - eq. 16 of the recorded speed| " << meanDiff
+            << " degrees (eq. 16 raises theta_e by " << meanRaise << " on average); " << advancing << " advancing, "
+            << raised << " raised by > 5 degrees\n";
+  EXPECT_GT(compared, 40);
+  // Measured: 0.69 degree on 65 rows (the solver's filter sees every step, this one every 5 us).
+  // Bound 2 degrees, and a quarter of eq. 16's mean raise: a law not applied (theta_D stuck at
+  // theta_e) or applied to another speed would be off by about the raise itself.
+  EXPECT_LT(meanDiff, 2.0);
+  EXPECT_LT(meanDiff, 0.25 * meanRaise);
   // The spreading phase, 0.13-0.5 ms, is mostly advancing at Ca > 0.005 (+3.4 degrees).
   EXPECT_GT(advancing, 20);
   EXPECT_GT(raised, 10);
