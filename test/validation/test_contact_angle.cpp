@@ -40,7 +40,8 @@ TEST(ContactAngle, LineForceHolds150ThatEq12Cannot) {
   // The relax60 half drop switched from 90 to theta_D = 150 (theta175.yaml at 0.5/30, run to
   // t = 10: at t = 4.4 the angle still rises). Eq. 12 stalls at 134 there (bench/RESULTS.md);
   // the line force (commit of 2026-12-16, walls' own stress band): 148.3 degrees, D/D0 +14%
-  // (the base is 11 particles wide at 0.5/30 and comes out about one particle wide).
+  // (the base is 11 particles wide at 0.5/30 and comes out about one particle wide); with
+  // Lafaurie's tensor (2026-12-20) 148.1, +12.9%.
   // Tolerances 3 degrees (the closure's stated range) and 20%.
   const AngleRun r = run("config/scenes/hard/theta175.yaml", {{"resolution.dx", "0.5/30"}, {"wetting.theta_deg", "150"},
                                                               {"wetting.closure", "line_force"}, {"time.end", "10"}});
@@ -66,7 +67,8 @@ TEST(ContactAngle, LineForceReaches30FromA45DegreeCap) {
 
 TEST(ContactAngle, HysteresisAdvancesToThetaAAndStops) {
   // A 90-degree cap with theta_a = 70, theta_r = 40 (cap_hysteresis.yaml at 0.5/30, t = 4):
-  // spreads at theta_a and stays there. Measured 68.9 degrees, D/D0 +2.9% of the 70-degree cap.
+  // spreads at theta_a and stays there. Measured 68.9 degrees, D/D0 +2.9% of the 70-degree cap
+  // with the Hu-Adams tensor; 70.5, -0.8% with Lafaurie's (the default since 2026-12-20).
   // Tolerances 2.5 degrees and 5%; and the last 40% of the run moves the base by < 0.5 dx.
   const AngleRun r = run("config/scenes/cap_hysteresis.yaml", {{"resolution.dx", "0.5/30"}});
   EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 70.0, 2.5);

@@ -33,9 +33,10 @@ HardRun run(const std::string& file, const Overrides& o = {}) {
 }
 
 TEST(HardCases, Coarse25Relax60) {
-  // relax60 at dx = 0.5/25 (12.5 particles per radius). Measured (bench): 61.2 degrees,
-  // D/D0 +1.7% of the exact cap (the same here). The resolution study (bench/RESULTS.md) holds the angle
-  // within 1.5 degrees from 0.5/45 on; at half that resolution 3 degrees and 4% are allowed.
+  // relax60 at dx = 0.5/25 (12.5 particles per radius). Measured with eq12 and the Hu-Adams
+  // tensor: 61.2 degrees, D/D0 +1.7%; with the defaults since 2026-12-20 (line force,
+  // Lafaurie's tensor): 62.87, -3.0%. Within 1.5 degrees from 0.5/45 on (bench/RESULTS.md);
+  // at half that resolution 3 degrees and 4% are allowed.
   const HardRun r = run("coarse25.yaml");
   EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 60.0, 3.0);
   EXPECT_NEAR(r.m.at("spread_factor") / r.m.at("spread_factor_exact"), 1.0, 0.04);
@@ -45,8 +46,9 @@ TEST(HardCases, Coarse25Relax60) {
 
 TEST(HardCases, Corner60ReachesTheCornerCap) {
   // A quarter drop in the corner of two no-slip walls, 60 degrees on both, at dx = 0.5/30:
-  // the exact equilibrium (Analysis exactCornerCap) wets 0.2889 of each wall. Measured:
-  // 59.0 degrees, D/D0 +1.3% here; 56.0 degrees, +3.5% at 0.5/45 (bench, not monotone in dx).
+  // the exact equilibrium (Analysis exactCornerCap) wets 0.2889 of each wall. Measured with
+  // eq12: 59.0 degrees, D/D0 +1.3% here; 56.0 degrees, +3.5% at 0.5/45 (bench, not monotone in
+  // dx); with the defaults since 2026-12-20: 59.87, -1.3% here.
   // Tolerances 5 degrees and 6%: the 0.5/45 miss with room.
   const HardRun r = run("corner60.yaml", {{"resolution.dx", "0.5/30"}});
   EXPECT_NEAR(r.m.at("spread_factor_exact"), 0.2889 / 0.5, 0.01);  // the lattice area is ~1% off
@@ -59,8 +61,9 @@ TEST(HardCases, Corner60ReachesTheCornerCap) {
 TEST(HardCases, BandScalingHolds30DegreesThatEq12AloneCannot) {
   // theta_D = 30 on the wide domain of theta15.yaml at 0.5/30, to t = 8. With eq. 12 as
   // written the rest at theta_D is unstable below 45 degrees (bench/RESULTS.md, contact-angle
-  // range) and the drop stalls at 39.7 degrees; with wetting.band_scaling it comes to 27.3
-  // degrees, D/D0 +5.3% (0.5/45: 29.9, +3.5%; the line still creeps: D/D0 2.13 -> 2.19 from
+  // range) and the drop stalls at 39.7 degrees; with wetting.band_scaling (which needs closure
+  // eq12, set here) it came to 27.3 degrees with the Hu-Adams tensor, 29.1 and D/D0 +4.0% with
+  // Lafaurie's (the default since 2026-12-20); Hu-Adams' D/D0 +5.3% (0.5/45: 29.9, +3.5%; the line still creeps: D/D0 2.13 -> 2.19 from
   // t = 6.4 to 8 there).
   // Tolerances 4.5 degrees and 8%: the measured misses with room, and far from the 10 degrees
   // and -15% that eq. 12 alone gives.

@@ -42,9 +42,9 @@ TEST(Impact, MaxSpreadFallsWithTheContactAngle) {
   // and the maximum falls as the angle rises over {50, 90, 160} (eq. 15: 2.51 / 2.31 / 1.99
   // and 4.37 / 3.63 / 2.63 on its two branches, steps far above the 2 dx / D0 = 0.09 quantum
   // of a spread measured from particle positions). Measured at this resolution with the
-  // line-force closure: 90 degrees peaks at 2.99 at 0.95 ms, 160 at 1.89 at 0.49 ms; the
-  // 50-degree film is still spreading near 1 ms (4.01 at 0.96 ms), so its spread up to 1 ms, a
-  // lower bound of its maximum, is what is compared.
+  // defaults since 2026-12-20 (line force, Lafaurie's tensor): 90 degrees peaks at 3.00 at
+  // 1.10 ms, 160 at 1.90 at 0.57 ms; the 50-degree film is still spreading near 1 ms (4.49 at
+  // 0.99 ms), so its spread up to 1 ms, a lower bound of its maximum, is what is compared.
   struct Case {
     double theta, end;
     bool toMaximum;

@@ -52,9 +52,9 @@ TEST(Wetting, CorrectedRelax60ReachesTheExactCap) {
 TEST(Wetting, ThreePhaseRelax60LeavesNinetyTowardYoungAngle) {
   const WetRun r = run("relax60.yaml", {{"wetting.model", "three_phase"}});
   EXPECT_NEAR(r.m.at("contact_angle_fit_deg_exact"), 60.0, 1e-9);  // Young: cos = (1 - 0.5) / 1
-  // Issue 4 asks for 60 within 6 degrees; this baseline settles at 69.4 (the miss is in the
-  // closing note; the LAMMPS-based code of method.md 6 settles at 65-68). The bound holds
-  // what is measured with 2.5 degrees of room and proves the drop left 90 toward 60.
+  // Issue 4 asked for 60 within 6 degrees; this baseline settles at 69.4 with the Hu-Adams
+  // tensor, 69.1 with Lafaurie's (a public LAMMPS-based Hu-Adams code settles at 65-68). The
+  // bound holds what is measured with 2.5 degrees of room and proves the drop left 90 toward 60.
   EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 60.0, 12.0);
   EXPECT_LT(r.m.at("contact_angle_fit_deg"), 75.0);
   expectClean(r);
@@ -71,10 +71,11 @@ TEST(Wetting, Sessile90StaysAt90WithLowerWallShear) {
   EXPECT_NEAR(corrected.m.at("contact_angle_fit_deg"), 90.0, 2.0);  // issue 4: within 2 degrees
   EXPECT_NEAR(smooth.m.at("contact_angle_fit_deg"), 90.0, 2.0);
   EXPECT_NEAR(corrected.m.at("spread_factor"), 1.0, 0.03);
-  // Issue 4 asks for a wall shear 10x below the three-phase model's (paper: 160x). Measured
-  // at 0.5/45, t = 1: three-phase 5.06, corrected with walls carrying the extended profile's
-  // stress ("colour") 2.41, with the mirrored wall traction (default) 5.16. The 10x target
-  // is missed (closing note); the test holds the measured 2.1x with room.
+  // Issue 4 asked for a wall shear 10x below the three-phase model's (paper: 160x). Measured
+  // at 0.5/45, t = 1, with eq12 and the Hu-Adams tensor: three-phase 5.06, corrected with
+  // walls carrying the extended profile's stress ("colour") 2.41, with the mirrored wall
+  // traction 5.16; with the defaults since 2026-12-20 (line force, whose wall stress is colour,
+  // Lafaurie's tensor): 0.87 against the three-phase 4.40, 5.1x. The test holds 1/0.7.
   EXPECT_LT(smooth.m.at("max_wall_shear"), 0.7 * hu.m.at("max_wall_shear"));
   expectClean(corrected);
   expectClean(smooth);
@@ -93,7 +94,8 @@ TEST(Wetting, CorrectedReaches120AndThreePhaseLeavesNinetyTowardIt) {
   EXPECT_NEAR(c.m.at("spread_factor_exact"), 0.6827, 0.01);
   EXPECT_NEAR(c.m.at("spread_factor") / c.m.at("spread_factor_exact"), 1.0, 0.04);  // issue 4: 4%
   EXPECT_NEAR(c.m.at("contact_angle_fit_deg"), 120.0, 3.0);
-  // The three-phase baseline falls short of its Young angle: measured 107.2 (the LAMMPS-based
+  // The three-phase baseline falls short of its Young angle: measured 107.2 with the Hu-Adams
+  // tensor, 108.7 with Lafaurie's (the corrected model: 118.2, D/D0 +2.1%) (the LAMMPS-based
   // code of method.md 6: 104-107). The bound holds that with room and proves it left 90.
   EXPECT_NEAR(t.m.at("contact_angle_fit_deg"), 120.0, 15.0);
   EXPECT_GT(t.m.at("contact_angle_fit_deg"), 100.0);
