@@ -305,11 +305,10 @@ double meanFrom(const std::vector<Diagnostics>& h, double from, Get get) {
   return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
 }
 
-// Wetting metrics of a drop on a wall, averaged over the last 20% of the run, against
+// Wetting metrics of a drop on a wall, averaged from time `from` on (the end window), against
 // the exact cap of the same (mirrored) area at the target angle.
-void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history,
+void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history, double from,
                     std::vector<std::pair<std::string, double>>& m) {
-  const double from = metricsWindowStart(scene, history);
   const double theta = targetContactAngle(scene);
   const Body& drop = *scene.drop();
   // The liquid in the domain is a half (quarter) drop when symmetry planes cut the body.
@@ -400,33 +399,34 @@ void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history,
 }
 }  // namespace
 
-double metricsWindowStart(const Scene& scene, const std::vector<Diagnostics>& history) {
-  if (history.empty()) return 0.0;
-  if (scene.stopsAtRest()) {
-    RestWatch rest(scene.restKineticEnergy, scene.restHold);
-    for (const Diagnostics& d : history) rest.add(d.time, d.kineticEnergyLiquid);
-    if (rest.atRest()) return rest.since();
-  }
-  return 0.8 * history.back().time;
+RestWatch restWatch(const Scene& scene) {
+  return RestWatch(scene.stopsAtRest() ? scene.restKineticEnergy : -1.0, scene.restHold);
+}
+
+RestWatch restWatch(const Scene& scene, const std::vector<Diagnostics>& history) {
+  RestWatch rest = restWatch(scene);
+  for (const Diagnostics& d : history) rest.add(d.time, d.kineticEnergyLiquid);
+  return rest;
 }
 
 std::vector<std::pair<std::string, double>> caseMetrics(const Scene& scene,
                                                         const std::vector<Diagnostics>& history) {
   std::vector<std::pair<std::string, double>> m;
-  if (!history.empty() && scene.stopsAtRest()) {
-    RestWatch rest(scene.restKineticEnergy, scene.restHold);
-    for (const Diagnostics& d : history) rest.add(d.time, d.kineticEnergyLiquid);
+  if (history.empty()) return m;
+  // The end window: with time.rest, the rest stretch of a run that ended at rest; otherwise
+  // the last 20% of the run.
+  const RestWatch rest = restWatch(scene, history);
+  const double tFrom = rest.atRest() ? rest.since() : 0.8 * history.back().time;
+  if (scene.stopsAtRest()) {
     m.push_back({"at_rest", rest.atRest() ? 1.0 : 0.0});
     m.push_back({"rest_time", rest.atRest() ? rest.since() : std::numeric_limits<double>::quiet_NaN()});
   }
   const Body* drop = scene.drop();
-  if (history.empty() || !drop || !scene.surfaceTension.on) return m;
+  if (!drop || !scene.surfaceTension.on) return m;
   const double alpha = scene.surfaceTension.alpha, R = drop->radius;
   const PhaseProps &in = scene.phases[kLiquid], &out = scene.phases[kGas];
 
-  // Static drop: jump and spurious currents averaged over the end window (the last 20% of the
-  // run, or its rest stretch).
-  const double tFrom = metricsWindowStart(scene, history);
+  // Static drop: jump and spurious currents averaged over the end window.
   double jump = 0, ca = 0, caLiquid = 0, interface = 0;
   int count = 0;
   for (const Diagnostics& d : history) {
@@ -436,7 +436,7 @@ std::vector<std::pair<std::string, double>> caseMetrics(const Scene& scene,
     ++count;
   }
   if (scene.wetting.model != WettingProps::Model::None) {
-    wettingMetrics(scene, history, m);
+    wettingMetrics(scene, history, tFrom, m);
     return m;
   }
   if (count > 0 && !scene.velocityField.on) {

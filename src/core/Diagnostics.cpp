@@ -177,7 +177,7 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
       theta = std::clamp(theta, 0.0, kPi);
       const Vec2 dir = -std::cos(theta) * cl.towardGas + std::sin(theta) * cl.wallNormal;
       view.interface = dir;
-      view.localDeg = std::acos(std::clamp(dir.dot(-cl.towardGas), -1.0, 1.0)) * kDeg;
+      view.localDeg = theta * kDeg;
       (cl.gasTowardPlusS() ? d.contactAngleRightDeg : d.contactAngleLeftDeg) = view.localDeg;
       sumLocal += view.localDeg, ++nLocal;
     }

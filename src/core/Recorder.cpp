@@ -48,7 +48,7 @@ Recorder::Recorder(const std::string& outDir, const Scene& scene)
       hasDrop_(scene.drop() != nullptr),
       surfaceTension_(scene.surfaceTension.on),
       contactDiagnostics_(scene.drop() && !sceneWalls(scene).empty() && (scene.phases[kGas].present || scene.freeSurface)),
-      rest_(scene.stopsAtRest() ? scene.restKineticEnergy : -1.0, scene.restHold),
+      rest_(restWatch(scene)),
       start_(std::chrono::steady_clock::now()) {
   std::error_code ec;
   std::filesystem::create_directories(outDir, ec);

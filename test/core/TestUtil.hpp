@@ -25,7 +25,7 @@ inline std::map<std::string, double> runCaseMetrics(const Scene& scene, Solver**
   last = std::make_unique<Solver>(scene);
   Solver& s = *last;
   std::vector<Diagnostics> history{measure(s)};
-  RestWatch rest(scene.stopsAtRest() ? scene.restKineticEnergy : -1.0, scene.restHold);
+  RestWatch rest = restWatch(scene);
   rest.add(history.back().time, history.back().kineticEnergyLiquid);
   double next = scene.outputInterval;
   while (s.time() < scene.endTime * (1 - 1e-12) && !rest.atRest()) {

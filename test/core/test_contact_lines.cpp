@@ -99,4 +99,3 @@ TEST(ContactLines, AngleRangeNoteOnlyOutsideTheReachedRange) {
   w.model = WettingProps::Model::ThreePhase;
   EXPECT_EQ(angleRangeNote(w), "");
 }
-

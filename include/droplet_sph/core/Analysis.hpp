@@ -122,9 +122,10 @@ private:
   double sum_ = 0.0;
 };
 
-// Where the end-of-run averages start: with time.rest, the rest stretch of a run that ended at
-// rest (RestWatch::since); otherwise the last 20% of the run.
-double metricsWindowStart(const Scene& scene, const std::vector<Diagnostics>& history);
+// The scene's time.rest as a RestWatch (one that is never at rest without time.rest), and
+// the same fed a whole history.
+RestWatch restWatch(const Scene& scene);
+RestWatch restWatch(const Scene& scene, const std::vector<Diagnostics>& history);
 
 // Metrics for summary.json ("name", value); exact references as "name_exact". With time.rest
 // also at_rest (1 or 0) and rest_time (the start of the rest stretch, NaN without one).
