@@ -41,6 +41,10 @@ Vec2 lineDirection(const std::vector<Vec2>& pts) {
   return es.eigenvectors().col(1);
 }
 
+// The foot of a line is moved to the wall along an interface at no less than this angle to it
+// (cot 5 degrees = 11.4: a line's first-layer height, dx / 2, becomes at most 5.7 dx along it).
+constexpr double kMinFootAngleDeg = 5.0;
+
 // The contact-angle, spread, shear and normal diagnostics of method.md 4.
 void measureWetting(const Solver& solver, Diagnostics& d) {
   const Scene& scene = solver.scene();
@@ -138,7 +142,8 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
     for (size_t i : surface) outward += ps.gradC[i].dot(ps.r[i] - c);
     const double side = outward < 0 ? -1.0 : 1.0;
     d.liquidOutsideFit = side < 0;
-    d.contactAngleFitDeg = std::acos(std::clamp(side * cosine, -1.0, 1.0)) * kDeg;
+    // A circle that does not reach the wall (|cos| > 1: a short arc fitted badly) has no angle.
+    if (std::abs(cosine) <= 1.0) d.contactAngleFitDeg = std::acos(side * cosine) * kDeg;
     // Normal deviation: computed liquid normals vs the fitted circle's, above the band.
     double worst = 0.0;
     for (size_t i : surface) {
@@ -156,11 +161,17 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   // curvature: on an arc of radius R the tangent turns by s / R over an arc length s, so the
   // fitted line, the tangent at its points' centroid a distance s_c from the line, reads the
   // angle at the wall less s_c / R on a drop (more on a concave meniscus). R is the circle
-  // fit's (a); without one the line's own angle.
+  // fit's (a) where that circle meets the wall; without one the line's own angle.
+  //
+  // The triple point on the wall: a line is found in the first layer, between two particles at
+  // a mean height z above the wall, where the interface meets the wall z cot(theta) farther
+  // toward the gas (theta the line's local angle, else the fit's). Without this the base is that
+  // of the first layer, short of the wall's by 2 z cot(theta), an O(dx) error of every D/D0.
   double sumLocal = 0.0;
   int nLocal = 0;
   const double window = 8.0 * solver.kernel().h();
-  for (const ContactLine& cl : lines) {
+  std::vector<ContactLine> atWall;  // the real lines, moved to the wall
+  for (ContactLine cl : lines) {
     if (cl.s < sLo || cl.s > sHi) continue;  // a mirrored image
     LineView view{cl.point, cl.towardGas, cl.wallNormal};
     std::vector<Vec2> near;
@@ -173,7 +184,7 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
       Vec2 chord = lineDirection(near);
       if (chord.dot(cl.wallNormal) < 0) chord = -chord;
       double theta = std::acos(std::clamp(chord.dot(-cl.towardGas), -1.0, 1.0));
-      if (std::isfinite(d.fitRadius)) theta += (d.liquidOutsideFit ? -1.0 : 1.0) * (centroid - cl.point).norm() / d.fitRadius;
+      if (std::isfinite(d.contactAngleFitDeg)) theta += (d.liquidOutsideFit ? -1.0 : 1.0) * (centroid - cl.point).norm() / d.fitRadius;
       theta = std::clamp(theta, 0.0, kPi);
       const Vec2 dir = -std::cos(theta) * cl.towardGas + std::sin(theta) * cl.wallNormal;
       view.interface = dir;
@@ -181,13 +192,22 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
       (cl.gasTowardPlusS() ? d.contactAngleRightDeg : d.contactAngleLeftDeg) = view.localDeg;
       sumLocal += view.localDeg, ++nLocal;
     }
+    const double theta = std::isfinite(view.localDeg) ? view.localDeg : d.contactAngleFitDeg;
+    if (std::isfinite(theta)) {
+      const double t = std::clamp(theta, kMinFootAngleDeg, 180.0 - kMinFootAngleDeg) / kDeg;
+      const double foot = std::max(cl.layerHeight, 0.0) / std::tan(t);
+      cl.s += cl.gasTowardPlusS() ? foot : -foot;
+      if (!w.surface.isHalfPlane()) cl.s -= w.surface.length() * std::floor(cl.s / w.surface.length());
+      view.point = w.closest(w.at(cl.s)).point;
+    }
+    atWall.push_back(cl);
     d.lineViews.push_back(view);
   }
   if (nLocal > 0) d.contactAngleLocalDeg = sumLocal / nLocal;
 
-  // Spread: the extent of the contact lines along the wall (a half drop mirrored).
+  // Spread: the extent of the contact lines on the wall (a half drop mirrored).
   double sMin = 0, sMax = 0;
-  const bool based = baseExtent(scene, walls, best, lines, sMin, sMax);
+  const bool based = baseExtent(scene, walls, best, atWall, sMin, sMax);
   if (based) {
     d.spreadRadius = 0.5 * (sMax - sMin);
     d.spreadFactor = (sMax - sMin) / (2 * drop->radius);

@@ -46,7 +46,8 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
   struct Entry {
     double s;
     int phase;
-    bool surface = false;  // gas: none - the particle has a free-surface normal (gradC != 0)
+    bool surface = false;
+    double h = 0.0;  // height above the wall  // gas: none - the particle has a free-surface normal (gradC != 0)
   };
   // The walls are independent: one per thread, the lines gathered in wall order after.
   std::vector<std::vector<ContactLine>> perWall(walls.size());
@@ -58,7 +59,7 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
     auto consider = [&](size_t i) {
       if (!w.surface.near(ps.r[i], dx)) return;  // a solid's bounding box: cheaper than its distance
       const double h = w.height(ps.r[i]);
-      if (h > -0.5 * dx && h < dx) layer.push_back({w.s(ps.r[i]), ps.phase[i], ps.gradC[i].squaredNorm() > 0.0});
+      if (h > -0.5 * dx && h < dx) layer.push_back({w.s(ps.r[i]), ps.phase[i], ps.gradC[i].squaredNorm() > 0.0, h});
     };
     for (size_t i = 0; i < ps.nFluid; ++i) consider(i);
     for (size_t i = ps.ghostBegin(); i < ps.size(); ++i)
@@ -88,14 +89,14 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
         for (const double sv : {before > gap ? layer[i].s - dx : NAN, after > gap ? layer[i].s + dx : NAN}) {
           if (std::isnan(sv)) continue;
           const double wrapped = length > 0 ? sv - length * std::floor(sv / length) : sv;
-          if (empty(wrapped)) layer.push_back({wrapped, kGas, false});
+          if (empty(wrapped)) layer.push_back({wrapped, kGas, false, layer[i].h});
         }
       }
       std::sort(layer.begin(), layer.end(), bySite);
     }
     // A closed surface: the layer goes on across s = 0 (its first entry again, one length on).
     const size_t n = layer.size();
-    if (!w.surface.isHalfPlane()) layer.push_back({layer[0].s + w.surface.length(), layer[0].phase, layer[0].surface});
+    if (!w.surface.isHalfPlane()) layer.push_back({layer[0].s + w.surface.length(), layer[0].phase, layer[0].surface, layer[0].h});
     // A single particle of the other phase between two of one phase is noise.
     for (size_t i = 1; i + 1 < layer.size(); ++i)
       if (layer[i - 1].phase == layer[i + 1].phase && layer[i].phase != layer[i - 1].phase &&
@@ -113,6 +114,7 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
       if (cl.s >= w.surface.length()) cl.s -= w.surface.length();  // closed: back into [0, length)
       const SurfacePoint q = w.closest(w.at(cl.s));
       cl.point = q.point;
+      cl.layerHeight = 0.5 * (a.h + b.h);
       cl.wallNormal = q.normal, cl.wallTangent = q.tangent;
       cl.towardGas = a.phase == kLiquid ? q.tangent : Vec2(-q.tangent);
       lines.push_back(cl);

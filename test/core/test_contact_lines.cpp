@@ -1,6 +1,13 @@
 // The wetted base along a wall from its contact lines (Wetting.hpp: baseExtent).
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <string>
+
+#include "TestUtil.hpp"
+#include "droplet_sph/core/Analysis.hpp"
+#include "droplet_sph/core/Diagnostics.hpp"
+#include "droplet_sph/core/Solver.hpp"
 #include "droplet_sph/core/Wetting.hpp"
 
 using namespace droplet_sph;
@@ -98,4 +105,43 @@ TEST(ContactLines, AngleRangeNoteOnlyOutsideTheReachedRange) {
   EXPECT_NE(angleRangeNote(w).find("measured with the default"), std::string::npos);
   w.model = WettingProps::Model::ThreePhase;
   EXPECT_EQ(angleRangeNote(w), "");
+}
+
+// The base is measured on the wall, not in the first layer. A lattice cap (cap_static at t = 0,
+// dx = 0.5/45, h = 1.6 dx, a whole drop) at 30 and 150 degrees, where the first layer's
+// crossing, dx / 2 above the wall, lies (dx / 2) |cot theta| = 0.87 dx from the wall's at each
+// line: over eight sub-dx offsets of the cap along the wall (which average out the lattice's
+// +-dx / 2 quantisation of each line) the first layer's base D misses the exact cap's by
+// 2 (dx / 2) cot theta = +-1.73 dx in the mean, and the base on the wall must not: its mean
+// error is held below 0.35 dx, a fifth of that bias (the local angle the foot is extrapolated
+// with is the staircase's, a few degrees off: 0.05 dx of foot per degree at 30).
+TEST(ContactLines, BaseIsOnTheWallNotInTheFirstLayer) {
+  const double dx = 0.5 / 45;
+  for (const double deg : {30.0, 150.0}) {
+    double layerErr = 0.0, wallErr = 0.0;
+    const int offsets = 8;
+    for (int k = 0; k < offsets; ++k) {
+      const double at = 0.02 + k * dx / offsets;
+      const Scene scene = loadSceneFile(
+          test::sourcePath("config/scenes/cap_static.yaml"),
+          {{"resolution.dx", "0.5/45"}, {"domain.xmin", "-0.8"}, {"domain.xmax", "0.8"},
+           {"boundaries.left", "free_slip"}, {"bodies.0.at", std::to_string(at)},
+           {"bodies.0.theta_deg", std::to_string(deg)}});
+      const Solver solver(scene);
+      const Diagnostics d = measure(solver);
+      const ParticleSet& ps = solver.particles();
+      double area = 0.0;
+      for (size_t i = 0; i < ps.nFluid; ++i) area += ps.phase[i] == kLiquid ? scene.dx * scene.dx : 0.0;
+      const double exact = exactCap(area, deg * kPi / 180.0).wetted;
+      const auto walls = sceneWalls(scene);
+      const std::vector<ContactLine> lines = findContactLines(ps, scene, walls, nullptr);
+      double lo = 0, hi = 0;
+      ASSERT_TRUE(baseExtent(scene, walls, d.wettedWall, lines, lo, hi)) << deg;
+      layerErr += (hi - lo - exact) / offsets;
+      wallErr += (2 * d.spreadRadius - exact) / offsets;
+    }
+    const double bias = dx / std::tan(deg * kPi / 180.0);
+    EXPECT_NEAR(layerErr, -bias, 0.35 * dx) << deg;  // the first layer's base: the bias is there
+    EXPECT_NEAR(wallErr, 0.0, 0.35 * dx) << deg;
+  }
 }

@@ -24,7 +24,8 @@ PlateRun run(const std::string& file, const Overrides& o) {
   r.area = history.front().liquidArea;
   for (const Diagnostics& d : history) EXPECT_EQ(d.wallPenetrations, 0u) << file << " at t = " << d.time;
   EXPECT_EQ(history.back().contactLines, 2) << file;  // still one drop on the wall
-  std::cout << file << ": angle fit " << r.m.at("contact_angle_fit_deg") << ", D/D0 " << r.m.at("spread_factor") << "\n";
+  std::cout << file << ": angle fit " << r.m.at("contact_angle_fit_deg") << ", base " << r.m.at("contact_angle_base_deg")
+            << ", D/D0 " << r.m.at("spread_factor") << " (exact " << r.m.at("spread_factor_exact") << ")\n";
   return r;
 }
 
@@ -70,10 +71,10 @@ TEST(SolidWalls, DropInA60DegreeWedgeTakesTheExactShape) {
     EXPECT_NEAR(r.m.at("pressure_jump") / r.m.at("pressure_jump_exact"), 1.0, 0.05) << deg;
     EXPECT_EQ(r.m.at("pressure_jump_exact") < 0, std::string(deg) == "30") << deg;
     // The angle the wetted length means (the circle fit fails at 30 here, on a short piece of
-    // arc): measured 31.31 / 117.90 with the Hu-Adams tensor, 32.86 at 30 with Lafaurie's (the
-    // default since 2026-12-20; its wetted length within the 2% above); 0.6% of wetted length
-    // is 1.3 degrees at 30, so 3.5 degrees holds the measured miss and stays well inside the
-    // 2% bound's 4.3.
+    // arc, and reports no angle): with the base read on the wall (2026-12-20) 28.40 / 122.52
+    // (wetted +0.77% / -0.92%); read in the first layer it was 32.86 at 30, short by the
+    // layer's dx cot(theta). 0.6% of wetted length is 1.3 degrees at 30, so 3.5 degrees holds
+    // the measured miss and stays well inside the 2% bound's 4.3.
     EXPECT_NEAR(r.m.at("contact_angle_base_deg"), std::stod(deg), 3.5) << deg;
   }
 }

@@ -59,9 +59,9 @@ struct Diagnostics {
   double thetaAdvancingDeg = NAN;    // hysteresis laws: this step's advancing and receding angles
   double thetaRecedingDeg = NAN;     // (moved by eq. 16 under kistler_hysteresis), else NaN
   Vec2 lineForceOnWalls = Vec2::Zero();  // closure line_force: the walls' reaction (Wetting::wallReaction)
-  double contactLineSpeed = NAN;     // d(spread radius)/dt, smoothed (Wetting::lineSpeed)
+  double contactLineSpeed = NAN;     // d(first-layer base half-width)/dt, smoothed (Wetting::lineSpeed)
   double contactLineCapillaryNumber = NAN;  // mu_liquid U / alpha of that speed
-  double spreadFactor = NAN;         // contact-line diameter / initial drop diameter
+  double spreadFactor = NAN;         // the base on the wall (lines moved to it, measureWetting) / initial drop diameter
   double spreadRadius = NAN;         // half the contact-line diameter
   double dropHeight = NAN;           // highest interface point above the wall
   Vec2 fitCentre = Vec2::Constant(NAN);

@@ -38,6 +38,7 @@ struct ContactLine {
   int wall = 0;                       // index into the wall sides
   double s = 0.0;                     // position along the wall
   Vec2 point = Vec2::Zero();          // the triple point, on the wall surface
+  double layerHeight = 0.0;           // mean height above the wall of the two particles it lies between
   Vec2 towardGas = Vec2::UnitX();     // wall tangent pointing from the liquid to the gas
   Vec2 wallNormal = Vec2::UnitY();    // the wall's at the point, into the fluid
   Vec2 wallTangent = Vec2::UnitX();   // the wall's at the point: s grows along it
