@@ -8,8 +8,8 @@
 # and half-difference are printed with the least-squares slope of log |error| on log dx
 # (bench/cap_convergence.py), and OUT/convergence.png plots them.
 #   bash bench/cap_convergence.sh [JOBS] [THETA] [N ...]
-# Environment: OFFSET (15), HDX = h/dx (the scene's 1.0), BG = C sets both phases'
-# background pressure to C alpha / h at each resolution (alpha = 1; unset: the scene's 100),
+# Environment: OFFSET (15), HDX = h/dx (the scene's 1.6), BG = C sets both phases'
+# background pressure to C alpha / h at each resolution (alpha = 1; unset: the scene's auto, 1.5),
 # SET="key=value ..." more overrides (folder name includes them), RESUME=1 keeps finished runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."

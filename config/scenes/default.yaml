@@ -3,15 +3,17 @@
 # fluid particles). A half drop R = 0.25 starts at 90 degrees on a no-slip wall and relaxes to
 # theta_D = 60, run to rest (the liquid's kinetic energy averaged over a unit of time below
 # 5e-8; at most t = 12); the exact equilibrium cap has D/D0 = 1.3850 (height 0.1999, radius
-# 0.3998; 1.3786 for the lattice's area). For the paper's resolution use
-# config/scenes/relax60.yaml (dx = 0.5/65).
+# 0.3998; 1.3786 for the lattice's area). The kernel is 1.6 dx wide and the background
+# pressure 1.5 alpha / h (`auto`), the settings whose static caps converge (docs/convergence.md):
+# refine dx and both follow. For the paper's settings use config/scenes/relax60.yaml
+# (dx = 0.5/65, h = dx, background 100).
 name: default_relax60
 domain: {xmin: 0, xmax: 0.5, ymin: 0, ymax: 0.5}
-resolution: {dx: 0.5/45, kernel: quintic, h_over_dx: 1.0}
+resolution: {dx: 0.5/45, kernel: quintic, h_over_dx: 1.6}
 boundaries: {left: symmetry, right: free_slip, bottom: no_slip, top: free_slip}
 phases:
-  liquid: {rho0: 1, mu: 0.15, gamma: 7, c0: 20, background: 100}
-  gas:    {rho0: 1, mu: 0.15, gamma: 1.4, c0: 20, background: 100}
+  liquid: {rho0: 1, mu: 0.15, gamma: 7, c0: 20, background: auto}
+  gas:    {rho0: 1, mu: 0.15, gamma: 1.4, c0: 20, background: auto}
 fill: gas
 bodies:
   - {shape: circle, phase: liquid, center: [0, 0], radius: 0.25}

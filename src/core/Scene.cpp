@@ -231,7 +231,9 @@ PhaseProps readPhase(MapReader& r, int phase) {
   p.rho0 = r.number("rho0", std::nullopt, 0, kInf, true);
   p.mu = r.number("mu", std::nullopt, 0, kInf);
   p.gamma = r.number("gamma", phase == kLiquid ? 7.0 : 1.4, 1, 10);
-  p.background = r.number("background", 0.0, 0, kInf);
+  // `auto`: kAutoBackground alpha / h, set once surface_tension is read (NaN until then).
+  const YAML::Node bg = r.child("background");
+  p.background = bg.IsDefined() && bg.IsScalar() && bg.Scalar() == "auto" ? NAN : r.number("background", 0.0, 0, kInf);
   const bool hasC = r.has("c0"), hasP = r.has("P0");
   if (hasC == hasP)
     fail(r.key(hasC ? "P0" : "c0"), r.child(hasC ? "P0" : "c0"), "give exactly one of c0 or P0");
@@ -624,6 +626,16 @@ Scene buildScene(const YAML::Node& root) {
     if (!s.phases[kLiquid].present || (!s.phases[kGas].present && !s.freeSurface))
       fail("surface_tension", top.child("surface_tension"), "needs both phases, liquid and gas (or gas: none)");
   }
+  for (int phase : {kLiquid, kGas}) {
+    if (!std::isnan(s.phases[phase].background)) continue;
+    const std::string key = std::string("phases.") + phaseName(phase) + ".background";
+    if (!s.surfaceTension.on)
+      throw SceneError("scene: " + key + " = 'auto': needs surface_tension (auto is " + num(kAutoBackground) +
+                       " alpha / h); give a number >= 0 instead");
+    s.phases[phase].background = kAutoBackground * s.surfaceTension.alpha / s.h();
+  }
+  if (s.freeSurface && std::isnan(s.liquidBackgroundDropped))
+    s.liquidBackgroundDropped = kAutoBackground * s.surfaceTension.alpha / s.h();
   if (top.has("wetting")) {
     MapReader w(top.child("wetting"), "wetting");
     WettingProps& wp = s.wetting;
@@ -802,7 +814,7 @@ std::string backgroundNote(const Scene& scene) {
     return "phases." + std::string(phaseName(ph)) + ".background = " + num(p.background) +
            " is below the surface-stress scale alpha / h = " + num(scale) +
            ": the interface opens at this resolution (spurious currents, a weaker Laplace jump); use at least " +
-           num(1.5 * scale) + " (1.5 alpha / h)";
+           num(kAutoBackground * scale) + " (" + num(kAutoBackground) + " alpha / h, `background: auto`)";
   }
   return "";
 }

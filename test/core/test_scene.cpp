@@ -167,6 +167,25 @@ TEST(Scene, BackgroundBelowTheSurfaceStressIsNoted) {
                                                {"phases.gas.background", "360"}})), "");
 }
 
+// `background: auto` is 1.5 alpha / h at the scene's final h: the rod (alpha 1) at 0.5/120 and
+// h = 1.6 dx gives 1.5 * 120 / (0.5 * 1.6) = 225 in both phases, so a refined scene keeps its
+// balance (and draws no note); without surface tension there is no alpha / h to scale by.
+TEST(Scene, AutoBackgroundScalesWithAlphaOverH) {
+  const std::string rod = test::sourcePath("config/scenes/rod.yaml");
+  const Scene s = loadSceneFile(rod, {{"resolution.dx", "0.5/120"}, {"resolution.h_over_dx", "1.6"},
+                                      {"phases.liquid.background", "auto"}, {"phases.gas.background", "auto"}});
+  EXPECT_NEAR(s.phases[kLiquid].background, 225.0, 1e-9);
+  EXPECT_NEAR(s.phases[kGas].background, 225.0, 1e-9);
+  EXPECT_EQ(backgroundNote(s), "");
+  try {
+    loadSceneFile(rod, {{"surface_tension", "null"}, {"wetting", "null"}, {"phases.liquid.background", "auto"}});
+    ADD_FAILURE() << "auto without surface tension was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("phases.liquid.background = 'auto': needs surface_tension"), std::string::npos)
+        << e.what();
+  }
+}
+
 namespace {
 
 TEST(Scene, RestCriterionLoadsAndRejectsBadValues) {

@@ -31,7 +31,7 @@ struct PhaseProps {
   double gamma = 7.0;       // Tait exponent: 7 liquid, 1.4 gas
   double P0 = 0.0;          // reference pressure, = rho0 c0^2 / gamma
   double c0 = 0.0;          // artificial sound speed
-  double background = 0.0;  // background pressure b >= 0
+  double background = 0.0;  // background pressure b >= 0 (`auto`: kAutoBackground alpha / h)
 };
 
 // A region of the initial lattice given to one phase. Later bodies overwrite earlier
@@ -196,6 +196,12 @@ struct VelocityField {
 // with surface tension, bench/memory_1m.sh: 1.5e7 need ~20 GiB of these machines' 24), not a
 // limit of the method.
 constexpr double kMaxLatticeSites = 1.5e7;
+
+// `background: auto` sets b = kAutoBackground alpha / h: the background pressure's pair force
+// holds the lattice against the surface stress, whose scale is alpha / h, so a fixed beta =
+// b h / alpha keeps the same balance at every resolution (below beta ~ 1 the interface opens,
+// and the pinning band of a contact line grows with beta: bench/RESULTS.md, convergence).
+constexpr double kAutoBackground = 1.5;
 
 struct Scene {
   std::string name;
