@@ -27,6 +27,14 @@ def load(n, side):
     return s if s.get("status") == "finished" else None
 
 
+def diff(v, ref):  # None where the run has no value (a fitted circle that misses the wall)
+    return None if v is None else v - ref
+
+
+def cell(v):
+    return "-" if v is None else "%+.3f" % v
+
+
 def slope(xs, ys):
     pts = [(math.log(x), math.log(abs(y))) for x, y in zip(xs, ys) if y is not None and y != 0 and math.isfinite(y)]
     if len(pts) < 2:
@@ -48,12 +56,12 @@ for n in ns:
             print("| 0.5/%d | %s | missing | | | | |" % (n, side))
             continue
         theta = s["contact_angle_fit_deg_exact"]
-        e = {"fit": s["contact_angle_fit_deg"] - theta, "base": s["contact_angle_base_deg"] - theta,
+        e = {"fit": diff(s["contact_angle_fit_deg"], theta), "base": diff(s["contact_angle_base_deg"], theta),
              "spread": 100 * (s["spread_factor"] / s["spread_factor_exact"] - 1)}
         r[side] = e
         rest = "yes (%.1f)" % s["rest_time"] if s.get("at_rest") == 1 else "no (t = %.1f)" % s["sim_time"]
-        print("| 0.5/%d | %s | %s | %+.3f | %+.3f | %+.3f%% | %.0f |" % (
-            n, side, rest, e["fit"], e["base"], e["spread"], s["wall_time_s"]))
+        print("| 0.5/%d | %s | %s | %s | %s | %s%% | %.0f |" % (
+            n, side, rest, cell(e["fit"]), cell(e["base"]), cell(e["spread"]), s["wall_time_s"]))
     rows.append(r)
 
 print()
@@ -65,8 +73,8 @@ for r in rows:
     cells = []
     for k in ("fit", "base", "spread"):
         lo, hi = r["below"][k], r["above"][k]
-        r[k + "_mean"], r[k + "_band"] = 0.5 * (lo + hi), 0.5 * (hi - lo)
-        cells += ["%+.3f" % r[k + "_mean"], "%+.3f" % r[k + "_band"]]
+        r[k + "_mean"], r[k + "_band"] = (None, None) if lo is None or hi is None else (0.5 * (lo + hi), 0.5 * (hi - lo))
+        cells += [cell(r[k + "_mean"]), cell(r[k + "_band"])]
     print("| 0.5/%d | %s |" % (r["n"], " | ".join(cells)))
 
 full = [r for r in rows if "fit_mean" in r]
@@ -75,8 +83,8 @@ for k, unit in (("fit", "deg"), ("base", "deg"), ("spread", "%")):
     for part in ("mean", "band"):
         xs = [r["dx"] for r in full[1:]]
         ys = [r[k + "_" + part] for r in full[1:]]
-        fin = full[-1][k + "_" + part] if full else float("nan")
-        print("%-6s %-4s: observed order %.2f over dx after the first, finest %+.3f %s" % (k, part, slope(xs, ys), fin, unit))
+        fin = full[-1][k + "_" + part] if full else None
+        print("%-6s %-4s: observed order %.2f over dx after the first, finest %s %s" % (k, part, slope(xs, ys), cell(fin), unit))
 
 if full:
     fig, axes = plt.subplots(1, 3, figsize=(13, 4))
@@ -84,8 +92,10 @@ if full:
                                      ("spread", "D/D0 error, %"))):
         dx = [r["dx"] for r in full]
         for side, mark in (("below", "v"), ("above", "^")):
-            ax.loglog(dx, [max(abs(r[side][k]), 1e-3) for r in full], mark + "-", label="from " + side)
-        ax.loglog(dx, [max(abs(r[k + "_mean"]), 1e-3) for r in full], "ko-", label="mean of the two")
+            ax.loglog(dx, [max(abs(r[side][k]), 1e-3) if r[side][k] is not None else float("nan") for r in full],
+                      mark + "-", label="from " + side)
+        ax.loglog(dx, [max(abs(r[k + "_mean"]), 1e-3) if r[k + "_mean"] is not None else float("nan") for r in full],
+                  "ko-", label="mean of the two")
         ax.set_xlabel("dx")
         ax.set_title(label, fontsize=10)
         ax.grid(True, which="both", alpha=0.3)

@@ -8,8 +8,8 @@
 # and half-difference are printed with the least-squares slope of log |error| on log dx
 # (bench/cap_convergence.py), and OUT/convergence.png plots them.
 #   bash bench/cap_convergence.sh [JOBS] [THETA] [N ...]
-# Environment: OFFSET (15), HDX = h/dx (the scene's 1.6), BG = C sets both phases'
-# background pressure to C alpha / h at each resolution (alpha = 1; unset: the scene's auto, 1.5),
+# Environment: OFFSET (15), HDX = h/dx (1.6, the scene's), BG = C sets both phases'
+# background pressure to C alpha / h at each resolution (alpha = 1; 1.5, the scene's auto),
 # SET="key=value ..." more overrides (folder name includes them), RESUME=1 keeps finished runs.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -19,7 +19,9 @@ shift 2 || shift $#
 NS=("$@")
 (( ${#NS[@]} )) || NS=(20 30 45 65)
 OFFSET=${OFFSET:-15}
-TAG="theta${THETA}_off${OFFSET}${HDX:+_h$HDX}${BG:+_bg$BG}${SET:+_${SET//[^A-Za-z0-9]/_}}"
+HDX=${HDX:-1.6}  # the scene's; named in the folder so that runs at other widths never mix
+BG=${BG:-1.5}
+TAG="theta${THETA}_off${OFFSET}_h${HDX}_bg${BG}${SET:+_${SET//[^A-Za-z0-9]/_}}"
 OUT=bench/out/cap_convergence/$TAG
 mkdir -p "$OUT"
 BIN=$(bash bench/private_bin.sh "cap_convergence_$TAG")
@@ -32,11 +34,9 @@ print(max(0.5, math.ceil((R * math.sin(t) + 0.15) * 10) / 10))
 PY
 )
 for n in $(printf '%s\n' "${NS[@]}" | sort -nr); do  # longest first
-  sets="resolution.dx=0.5/$n domain.xmax=$XMAX wetting.theta_deg=$THETA ${HDX:+resolution.h_over_dx=$HDX} ${SET:-}"
-  if [[ -n ${BG:-} ]]; then
-    b=$(/usr/bin/python3 -c "print(round($BG * $n / 0.5 / ${HDX:-1.0}, 6))")
-    sets+=" phases.liquid.background=$b phases.gas.background=$b"
-  fi
+  b=$(/usr/bin/python3 -c "print(round($BG * $n / 0.5 / $HDX, 6))")
+  sets="resolution.dx=0.5/$n domain.xmax=$XMAX wetting.theta_deg=$THETA resolution.h_over_dx=$HDX"
+  sets+=" phases.liquid.background=$b phases.gas.background=$b ${SET:-}"
   for side in below above; do
     start=$(/usr/bin/python3 -c "print($THETA $([[ $side == below ]] && echo - || echo +) $OFFSET)")
     echo "n${n}_$side config/scenes/cap_static.yaml $sets bodies.0.theta_deg=$start"

@@ -33,7 +33,7 @@ for name in cases:
     finite = all(np.all(np.isfinite(ts[k])) for k in core)
     note = ""
     angle = "%.2f (%.0f)" % (s["contact_angle_fit_deg"], s["contact_angle_fit_deg_exact"]) \
-        if "contact_angle_fit_deg_exact" in s else ""
+        if s.get("contact_angle_fit_deg") is not None and "contact_angle_fit_deg_exact" in s else ""
     spread = "%.4f (%.4f)" % (s["spread_factor"], s["spread_factor_exact"]) if "spread_factor_exact" in s else ""
     if name == "sessile90_long":
         span = t[-1] - 5.0

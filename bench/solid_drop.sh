@@ -33,6 +33,7 @@ for a in angles:
     rad = f"{r:.3f} (straight) | - " if re is None or re > 1e6 else f"{r:.4f} ({re:.4f}) | {100 * (r / re - 1):+.1f}% "
     base = s.get("contact_angle_base_deg")
     base = "-" if base is None else f"{base:.2f}"
-    print(f"| {a} | {fit:.2f} | {fit - float(a):+.2f} | {base} | {h:.4f} ({he:.4f}) | {100 * (h / he - 1):+.1f}% | "
+    fit = "- | -" if fit is None else f"{fit:.2f} | {fit - float(a):+.2f}"  # None: the circle misses the wall
+    print(f"| {a} | {fit} | {base} | {h:.4f} ({he:.4f}) | {100 * (h / he - 1):+.1f}% | "
           f"{d:.4f} ({de:.4f}) | {100 * (d / de - 1):+.1f}% | {rad}| {s['wall_time_s']:.0f} |")
 PY

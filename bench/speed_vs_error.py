@@ -42,6 +42,8 @@ def error(case, s):
         return abs(s["pressure_jump"] / s["pressure_jump_exact"] - 1), "jump %.3f (exact %.3f)" % (
             s["pressure_jump"], s["pressure_jump_exact"])
     if case.startswith("relax60"):
+        if s.get("contact_angle_fit_deg") is None:  # the fitted circle did not reach the wall
+            return float("nan"), "no circle fit"
         return abs(s["contact_angle_fit_deg"] - 60), "angle %.2f, D/D0 %+.1f%%" % (
             s["contact_angle_fit_deg"], 100 * (s["spread_factor"] / s["spread_factor_exact"] - 1))
     return abs(s["max_spread_factor"] / s["max_spread_factor_eq15_thick_film"] - 1), "max D/D0 %.3f (eq. 15 %.3f)" % (

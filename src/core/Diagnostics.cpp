@@ -163,15 +163,15 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   // angle at the wall less s_c / R on a drop (more on a concave meniscus). R is the circle
   // fit's (a) where that circle meets the wall; without one the line's own angle.
   //
-  // The triple point on the wall: a line is found in the first layer, between two particles at
-  // a mean height z above the wall, where the interface meets the wall z cot(theta) farther
-  // toward the gas (theta the line's local angle, else the fit's). Without this the base is that
-  // of the first layer, short of the wall's by 2 z cot(theta), an O(dx) error of every D/D0.
+  // The foot on the wall: a line is found in the first layer, between two particles at a mean
+  // height z above the wall, where the interface meets the wall z cot(theta) farther toward the
+  // gas (theta the line's local angle, else the fit's). Without it the base is that of the first
+  // layer, short of the wall's by 2 z cot(theta), an O(dx) error of every D/D0.
   double sumLocal = 0.0;
   int nLocal = 0;
   const double window = 8.0 * solver.kernel().h();
-  std::vector<ContactLine> atWall;  // the real lines, moved to the wall
-  for (ContactLine cl : lines) {
+  std::vector<std::pair<double, double>> feet;  // (s, foot toward the gas) of each real line
+  for (const ContactLine& cl : lines) {
     if (cl.s < sLo || cl.s > sHi) continue;  // a mirrored image
     LineView view{cl.point, cl.towardGas, cl.wallNormal};
     std::vector<Vec2> near;
@@ -193,24 +193,37 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
       sumLocal += view.localDeg, ++nLocal;
     }
     const double theta = std::isfinite(view.localDeg) ? view.localDeg : d.contactAngleFitDeg;
+    double foot = 0.0;
     if (std::isfinite(theta)) {
       const double t = std::clamp(theta, kMinFootAngleDeg, 180.0 - kMinFootAngleDeg) / kDeg;
-      const double foot = std::max(cl.layerHeight, 0.0) / std::tan(t);
-      cl.s += cl.gasTowardPlusS() ? foot : -foot;
-      if (!w.surface.isHalfPlane()) cl.s -= w.surface.length() * std::floor(cl.s / w.surface.length());
-      view.point = w.closest(w.at(cl.s)).point;
+      foot = std::max(cl.layerHeight, 0.0) / std::tan(t);
+      view.point = w.closest(w.at(cl.s + (cl.gasTowardPlusS() ? foot : -foot))).point;
     }
-    atWall.push_back(cl);
+    feet.emplace_back(cl.s, foot);
     d.lineViews.push_back(view);
   }
   if (nLocal > 0) d.contactAngleLocalDeg = sumLocal / nLocal;
 
-  // Spread: the extent of the contact lines on the wall (a half drop mirrored).
+  // Spread: the first layer's liquid segment along the wall (a half drop mirrored), lengthened
+  // by the feet of the two lines that end it, and never below zero (above 90 degrees the feet
+  // point inward: on a short segment they would cross).
   double sMin = 0, sMax = 0;
-  const bool based = baseExtent(scene, walls, best, atWall, sMin, sMax);
+  const bool based = baseExtent(scene, walls, best, lines, sMin, sMax);
   if (based) {
-    d.spreadRadius = 0.5 * (sMax - sMin);
-    d.spreadFactor = (sMax - sMin) / (2 * drop->radius);
+    // The foot of the line that ends the segment at s: the line itself, its image across a
+    // symmetry plane at the wall's end, or on a closed surface the line one length back; none
+    // at a wall's end.
+    const double length = w.surface.isHalfPlane() ? 0.0 : w.surface.length(), tol = 1e-9 * dx;
+    auto near = [&](double a, double b) { return std::isfinite(a) && std::abs(a - b) < tol; };
+    auto footAt = [&](double s) {
+      for (const auto& [ls, foot] : feet)
+        if (near(ls, s) || (length > 0 && near(ls + length, s)) || near(2 * sLo - ls, s) || near(2 * sHi - ls, s))
+          return foot;
+      return 0.0;
+    };
+    const double base = std::max(0.0, sMax - sMin + footAt(sMin) + footAt(sMax));
+    d.spreadRadius = 0.5 * base;
+    d.spreadFactor = base / (2 * drop->radius);
   }
 
   // Wall shear du/dn in the first fluid layer (no-slip wall at rest: u_t / height), binned

@@ -46,8 +46,8 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
   struct Entry {
     double s;
     int phase;
-    bool surface = false;
-    double h = 0.0;  // height above the wall  // gas: none - the particle has a free-surface normal (gradC != 0)
+    bool surface = false;  // gas: none - the particle has a free-surface normal (gradC != 0)
+    double h = 0.0;        // height above the wall
   };
   // The walls are independent: one per thread, the lines gathered in wall order after.
   std::vector<std::vector<ContactLine>> perWall(walls.size());

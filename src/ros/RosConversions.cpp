@@ -162,8 +162,10 @@ visualization_msgs::MarkerArray toMarkers(const Diagnostics& d, const std::vecto
       const double phi = theta * (2.0 * k / 120 - 1);
       arc.points.push_back(point(d.fitCentre + d.fitRadius * (std::cos(phi) * n + std::sin(phi) * t)));
     }
-    std::snprintf(buf, sizeof buf, "circle fit %.1f deg", d.contactAngleFitDeg);
-    text("fitted_circle", d.fitCentre + (d.fitRadius + 0.05 * scale) * n, buf, colour(1, 1, 0));
+    if (std::isfinite(d.contactAngleFitDeg)) {  // no angle where the circle does not reach the wall
+      std::snprintf(buf, sizeof buf, "circle fit %.1f deg", d.contactAngleFitDeg);
+      text("fitted_circle", d.fitCentre + (d.fitRadius + 0.05 * scale) * n, buf, colour(1, 1, 0));
+    }
   }
   // Each line and its images: wall tangent (white), interface tangent (cyan), the angles.
   const double length = std::isfinite(d.fitRadius) ? 0.6 * d.fitRadius : 0.1 * scale;

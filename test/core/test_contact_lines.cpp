@@ -145,3 +145,25 @@ TEST(ContactLines, BaseIsOnTheWallNotInTheFirstLayer) {
     EXPECT_NEAR(wallErr, 0.0, 0.35 * dx) << deg;
   }
 }
+
+// Above 90 degrees the feet point inward: on a base shorter than both together they must not
+// cross and open a segment to the domain's ends. A 170-degree lattice cap (exact base 4.5 dx)
+// has a first layer 8 dx wide and a staircase whose local angle reads up to 180, so each foot
+// is the clamp's (dx / 2) cot 175 = -5.7 dx. The base on the wall is then at least zero and at
+// most the first layer's, never the domain's width (1.6 here).
+TEST(ContactLines, FeetOfAShortBaseDoNotCross) {
+  const Scene scene = loadSceneFile(
+      test::sourcePath("config/scenes/cap_static.yaml"),
+      {{"resolution.dx", "0.5/45"}, {"domain.xmin", "-0.8"}, {"domain.xmax", "0.8"}, {"boundaries.left", "free_slip"},
+       {"bodies.0.at", "0.0"}, {"bodies.0.area", "0.065"}, {"bodies.0.theta_deg", "170"}});
+  const Solver solver(scene);
+  const Diagnostics d = measure(solver);
+  ASSERT_GE(d.wettedWall, 0);
+  const auto walls = sceneWalls(scene);
+  double lo = 0, hi = 0;
+  ASSERT_TRUE(baseExtent(scene, walls, d.wettedWall, findContactLines(solver.particles(), scene, walls, nullptr), lo, hi));
+  ASSERT_TRUE(std::isfinite(d.spreadRadius));
+  EXPECT_GE(d.spreadRadius, 0.0);
+  EXPECT_LE(2 * d.spreadRadius, hi - lo + 1e-12);
+  EXPECT_LT(2 * d.spreadRadius, 0.1);
+}
