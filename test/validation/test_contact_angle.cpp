@@ -41,7 +41,8 @@ TEST(ContactAngle, LineForceHolds150ThatEq12Cannot) {
   // t = 10: at t = 4.4 the angle still rises). Eq. 12 stalls at 134 there (bench/RESULTS.md);
   // the line force (commit of 2026-12-16, walls' own stress band): 148.3 degrees, D/D0 +14%
   // (the base is 11 particles wide at 0.5/30 and comes out about one particle wide); with
-  // Lafaurie's tensor (2026-12-20) 148.1, +12.9%.
+  // Lafaurie's tensor (2026-12-20) 148.1, +12.9% read in the first layer, about -3% with the
+  // base on the wall (the first layer's is dx |cot 150| = 1.7 dx longer).
   // Tolerances 3 degrees (the closure's stated range) and 20%.
   const AngleRun r = run("config/scenes/hard/theta175.yaml", {{"resolution.dx", "0.5/30"}, {"wetting.theta_deg", "150"},
                                                               {"wetting.closure", "line_force"}, {"time.end", "10"}});
@@ -54,9 +55,10 @@ TEST(ContactAngle, LineForceReaches30FromA45DegreeCap) {
   // relaxing to theta_D = 30. The first line-force closure (walls' stress pairs cut to their
   // normal part) stalled at 37-39 degrees here, with a one-particle film running ahead;
   // with the Hu-Adams tensor: 31.77 degrees, D/D0 -2.8% (0.5/45: 31.01, -0.4%; bench/RESULTS.md);
-  // with Lafaurie's tensor (the default since 2026-12-20): 32.84 degrees, D/D0 -5.8%, the film
-  // 8 particles thick. Tolerances 3 degrees (the closure's stated range) and 7% (the measured
-  // miss with room; eq. 12 stalls at 39.6 here, -15%).
+  // with Lafaurie's tensor (the default since 2026-12-20): 32.84 degrees, D/D0 -5.8% read in the
+  // first layer, about -3.7% on the wall, the film 8 particles thick. Tolerances 3 degrees (the
+  // closure's stated range) and 7% (the first layer's miss with room; eq. 12 stalls at 39.6
+  // here, -15%).
   const AngleRun r = run("config/scenes/hard/cap_small_angle.yaml", {{"resolution.dx", "0.5/30"},
                                                                      {"wetting.closure", "line_force"},
                                                                      {"wetting.theta_deg", "30"},
@@ -68,7 +70,8 @@ TEST(ContactAngle, LineForceReaches30FromA45DegreeCap) {
 TEST(ContactAngle, HysteresisAdvancesToThetaAAndStops) {
   // A 90-degree cap with theta_a = 70, theta_r = 40 (cap_hysteresis.yaml at 0.5/30, t = 4):
   // spreads at theta_a and stays there. Measured 68.9 degrees, D/D0 +2.9% of the 70-degree cap
-  // with the Hu-Adams tensor; 70.5, -0.8% with Lafaurie's (the default since 2026-12-20).
+  // with the Hu-Adams tensor; 70.5, -0.8% with Lafaurie's (the default since 2026-12-20), about
+  // +0.1% with the base on the wall.
   // Tolerances 2.5 degrees and 5%; and the last 40% of the run moves the base by < 0.5 dx.
   const AngleRun r = run("config/scenes/cap_hysteresis.yaml", {{"resolution.dx", "0.5/30"}});
   EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 70.0, 2.5);
