@@ -626,16 +626,17 @@ Scene buildScene(const YAML::Node& root) {
     if (!s.phases[kLiquid].present || (!s.phases[kGas].present && !s.freeSurface))
       fail("surface_tension", top.child("surface_tension"), "needs both phases, liquid and gas (or gas: none)");
   }
-  for (int phase : {kLiquid, kGas}) {
-    if (!std::isnan(s.phases[phase].background)) continue;
-    const std::string key = std::string("phases.") + phaseName(phase) + ".background";
+  // `auto` backgrounds (NaN from readPhase), now that alpha is known; with gas: none the
+  // liquid's was set aside (liquidBackgroundDropped) and is resolved there.
+  for (const auto& [phase, b] : {std::pair<int, double*>{kLiquid, &s.phases[kLiquid].background},
+                                 {kGas, &s.phases[kGas].background},
+                                 {kLiquid, &s.liquidBackgroundDropped}}) {
+    if (!std::isnan(*b)) continue;
     if (!s.surfaceTension.on)
-      throw SceneError("scene: " + key + " = 'auto': needs surface_tension (auto is " + num(kAutoBackground) +
-                       " alpha / h); give a number >= 0 instead");
-    s.phases[phase].background = kAutoBackground * s.surfaceTension.alpha / s.h();
+      throw SceneError("scene: phases." + std::string(phaseName(phase)) + ".background = 'auto': needs surface_tension (auto is " +
+                       num(kAutoBackground) + " alpha / h); give a number >= 0 instead");
+    *b = kAutoBackground * s.surfaceTension.alpha / s.h();
   }
-  if (s.freeSurface && std::isnan(s.liquidBackgroundDropped))
-    s.liquidBackgroundDropped = kAutoBackground * s.surfaceTension.alpha / s.h();
   if (top.has("wetting")) {
     MapReader w(top.child("wetting"), "wetting");
     WettingProps& wp = s.wetting;

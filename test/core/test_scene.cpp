@@ -177,12 +177,15 @@ TEST(Scene, AutoBackgroundScalesWithAlphaOverH) {
   EXPECT_NEAR(s.phases[kLiquid].background, 225.0, 1e-9);
   EXPECT_NEAR(s.phases[kGas].background, 225.0, 1e-9);
   EXPECT_EQ(backgroundNote(s), "");
-  try {
-    loadSceneFile(rod, {{"surface_tension", "null"}, {"wetting", "null"}, {"phases.liquid.background", "auto"}});
-    ADD_FAILURE() << "auto without surface tension was accepted";
-  } catch (const SceneError& e) {
-    EXPECT_NE(std::string(e.what()).find("phases.liquid.background = 'auto': needs surface_tension"), std::string::npos)
-        << e.what();
+  // The same refusal with gas: none, where the liquid's background is set aside for its note.
+  for (const char* gas : {"particles", "none"}) {
+    try {
+      loadSceneFile(rod, {{"gas", gas}, {"surface_tension", "null"}, {"wetting", "null"}, {"phases.liquid.background", "auto"}});
+      ADD_FAILURE() << "auto without surface tension was accepted, gas: " << gas;
+    } catch (const SceneError& e) {
+      EXPECT_NE(std::string(e.what()).find("phases.liquid.background = 'auto': needs surface_tension"), std::string::npos)
+          << e.what();
+    }
   }
 }
 
