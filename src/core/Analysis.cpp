@@ -399,13 +399,40 @@ void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history,
 }
 }  // namespace
 
+void RestWatch::add(double time, double kineticEnergy, double spreadFactor) {
+  rows_.push_back({time, kineticEnergy, spreadFactor});
+  // Keep the rows of the last hold (the oldest one at or before time - hold).
+  while (rows_.size() > 1 && rows_[1].time <= time - hold_) rows_.pop_front();
+}
+
+double RestWatch::spreadDrift() const {
+  if (rows_.size() < 2) return NAN;
+  double t = 0, s = 0;
+  for (const Row& r : rows_) t += r.time, s += r.spreadFactor;
+  const double n = rows_.size(), tMean = t / n, sMean = s / n;
+  double ts = 0, tt = 0;
+  for (const Row& r : rows_) ts += (r.time - tMean) * (r.spreadFactor - sMean), tt += (r.time - tMean) * (r.time - tMean);
+  return ts / tt * hold_ / sMean;  // NaN if a row has no base
+}
+
+bool RestWatch::atRest() const {
+  if (std::isnan(kineticEnergy_) && std::isnan(spreadDrift_)) return false;
+  if (rows_.empty() || rows_.back().time - rows_.front().time < hold_) return false;
+  if (!std::isnan(kineticEnergy_)) {
+    double sum = 0;
+    for (const Row& r : rows_) sum += r.kineticEnergy;
+    if (!(sum / rows_.size() < kineticEnergy_)) return false;
+  }
+  return std::isnan(spreadDrift_) || std::abs(spreadDrift()) < spreadDrift_;
+}
+
 RestWatch restWatch(const Scene& scene) {
-  return RestWatch(scene.stopsAtRest() ? scene.restKineticEnergy : -1.0, scene.restHold);
+  return RestWatch(scene.restKineticEnergy, scene.restSpreadDrift, scene.restHold);
 }
 
 RestWatch restWatch(const Scene& scene, const std::vector<Diagnostics>& history) {
   RestWatch rest = restWatch(scene);
-  for (const Diagnostics& d : history) rest.add(d.time, d.kineticEnergyLiquid);
+  for (const Diagnostics& d : history) rest.add(d);
   return rest;
 }
 

@@ -92,7 +92,7 @@ void Recorder::writeRow(const Diagnostics& d) {
   }
   lastRowTime_ = d.time;
   history_.push_back(d);
-  rest_.add(d.time, d.kineticEnergyLiquid);
+  rest_.add(d);
   std::vector<std::pair<std::string, double>> row{{"time", d.time},
                          {"step", double(d.step)},
                          {"dt", d.dt},

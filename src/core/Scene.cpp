@@ -728,9 +728,13 @@ Scene buildScene(const YAML::Node& root) {
     s.endTime = t.number("end", std::nullopt, 0, kInf, true);
     if (t.has("rest")) {
       MapReader r(t.child("rest"), "time.rest");
-      s.restKineticEnergy = r.number("kinetic_energy", std::nullopt, 0, kInf, true);
+      s.restKineticEnergy = r.number("kinetic_energy", NAN, 0, kInf, true);
+      s.restSpreadDrift = r.number("spread_drift", NAN, 0, kInf, true);
       s.restHold = r.number("hold", std::nullopt, 0, kInf, true);
       r.rejectUnknown();
+      if (!s.stopsAtRest()) fail("time.rest", t.child("rest"), "give kinetic_energy, spread_drift or both");
+      if (!std::isnan(s.restSpreadDrift) && !s.drop())
+        fail("time.rest.spread_drift", r.child("spread_drift"), "needs a drop (a liquid circle or cap) whose base it follows");
     }
     t.rejectUnknown();
   }

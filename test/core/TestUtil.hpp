@@ -26,13 +26,13 @@ inline std::map<std::string, double> runCaseMetrics(const Scene& scene, Solver**
   Solver& s = *last;
   std::vector<Diagnostics> history{measure(s)};
   RestWatch rest = restWatch(scene);
-  rest.add(history.back().time, history.back().kineticEnergyLiquid);
+  rest.add(history.back());
   double next = scene.outputInterval;
   while (s.time() < scene.endTime * (1 - 1e-12) && !rest.atRest()) {
     s.step();
     if (s.time() >= next * (1 - 1e-9)) {
       history.push_back(measure(s));
-      rest.add(history.back().time, history.back().kineticEnergyLiquid);
+      rest.add(history.back());
       next += scene.outputInterval;
     }
   }

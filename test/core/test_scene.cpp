@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <random>
 
 #include "TestUtil.hpp"
 
@@ -204,11 +205,28 @@ TEST(Scene, RestCriterionLoadsAndRejectsBadValues) {
     EXPECT_NE(std::string(e.what()).find("time.rest.hold"), std::string::npos) << e.what();
   }
   EXPECT_THROW(loadSceneText(kValid, {{"time.rest", "{kinetic_energy: 0, hold: 0.05}"}}), SceneError);
+  const Scene drift = loadSceneText(kValid, {{"time.rest", "{spread_drift: 1e-3, hold: 2}"}});
+  EXPECT_TRUE(drift.stopsAtRest());
+  EXPECT_TRUE(std::isnan(drift.restKineticEnergy));
+  EXPECT_DOUBLE_EQ(drift.restSpreadDrift, 1e-3);
+  try {
+    loadSceneText(kValid, {{"time.rest", "{hold: 2}"}});
+    ADD_FAILURE() << "a rest without a measure was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("time.rest = {hold: 2}: give kinetic_energy, spread_drift or both"),
+              std::string::npos) << e.what();
+  }
+  try {
+    loadSceneText(kValid, {{"bodies", "[]"}, {"time.rest", "{spread_drift: 1e-3, hold: 2}"}});
+    ADD_FAILURE() << "a spread drift without a drop was accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("time.rest.spread_drift = '1e-3': needs a drop"), std::string::npos) << e.what();
+  }
   EXPECT_THROW(loadSceneText(kValid, {{"time.rest", "{kinetic_energy: 1e-8, hold: 0.05, tol: 1}"}}), SceneError);
 }
 
 TEST(Analysis, RestWatchNeedsTheHoldsMeanBelowTheThreshold) {
-  RestWatch w(1.0, 0.5);
+  RestWatch w(1.0, NAN, 0.5);
   w.add(0.0, 4.0);
   w.add(0.25, 0.5);
   w.add(0.5, 0.5);
@@ -223,10 +241,48 @@ TEST(Analysis, RestWatchNeedsTheHoldsMeanBelowTheThreshold) {
   w.add(1.5, 0.0);  // [1.0, 1.5]: 0.83
   EXPECT_TRUE(w.atRest());
   EXPECT_DOUBLE_EQ(w.since(), 1.0);
-  RestWatch short_(1.0, 0.5);
+  RestWatch short_(1.0, NAN, 0.5);
   short_.add(0.0, 0.0);
   short_.add(0.4, 0.0);
   EXPECT_FALSE(short_.atRest());  // the rows span less than the hold
+}
+
+TEST(Analysis, RestWatchWaitsForACreepingBaseToStop) {
+  // D/D0 creeping to 1.4 as s(t) = 1.4 (1 + a e^(-t/tau)) at a kinetic energy already below
+  // the threshold: the energy alone calls it at rest at the first full hold. The drift, the
+  // least-squares slope over the hold times the hold over the mean, is the slope near the
+  // hold's middle: (a hold / tau) e^(-(t - hold/2)/tau) for a hold ending at t, below tol from
+  // t* = tau ln(a hold / (tau tol)) + hold/2 = 4 ln 10 + 1 = 10.21 on (a = 0.02, tau = 4,
+  // hold = 2, tol = 1e-3), so the rest window starts at t* - hold = 8.21. Tolerance: 5 rows
+  // (0.1); the drift read at the hold's end instead would start it 1.0 earlier.
+  const double a = 0.02, tau = 4.0, hold = 2.0, tol = 1e-3, dt = 0.02;
+  RestWatch energy(1e-6, NAN, hold), drift(1e-6, tol, hold);
+  double energyRest = NAN, driftRest = NAN;
+  for (int i = 0; i <= 2000 && std::isnan(driftRest); ++i) {
+    const double t = i * dt, s = 1.4 * (1 + a * std::exp(-t / tau));
+    energy.add(t, 1e-7, s), drift.add(t, 1e-7, s);
+    if (std::isnan(energyRest) && energy.atRest()) energyRest = energy.since();
+    if (drift.atRest()) driftRest = drift.since();
+  }
+  EXPECT_DOUBLE_EQ(energyRest, 0.0);
+  EXPECT_NEAR(driftRest, tau * std::log(a * hold / (tau * tol)) + hold / 2 - hold, 0.1);
+  // Flat but noisy (uniform +-0.2% from row to row, the lattice's jitter of a base): at rest at
+  // the first full hold, as the slope over 101 rows averages the noise (its drift's standard
+  // deviation 0.115% / sqrt(sum (t - mean)^2 = 33.7) x hold = 0.04%, against tol 0.1%).
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> jitter(-2e-3, 2e-3);
+  RestWatch noisy(NAN, tol, hold);
+  for (int i = 0; i <= 100; ++i) noisy.add(i * dt, 1.0, 1.4 * (1 + jitter(rng)));
+  EXPECT_TRUE(noisy.atRest()) << noisy.spreadDrift();
+  // A row without a base: not at rest until it has left the hold.
+  noisy.add(101 * dt, 1.0, NAN);
+  EXPECT_FALSE(noisy.atRest());
+  for (int i = 102; i <= 202; ++i) noisy.add(i * dt, 1.0, 1.4);
+  EXPECT_TRUE(noisy.atRest());
+  // Neither measure: never at rest.
+  RestWatch none(NAN, NAN, hold);
+  for (int i = 0; i <= 200; ++i) none.add(i * dt, 0.0, 1.4);
+  EXPECT_FALSE(none.atRest());
 }
 
 }  // namespace

@@ -98,28 +98,31 @@ double maxSpreadEq15(double We, double Re, double theta, bool thinFilm);
 // model, Young's angle for the three-phase one; NaN without a wetting model.
 double targetContactAngle(const Scene& scene);
 
-// Rest judged by the kinetic energy (a drop still moving has an error of its speed, not of the
-// scheme): fed the liquid's kinetic energy at each output time, at rest once its mean over the
-// last `hold` of simulated time is below `threshold` (a mean, so that the spurious currents'
-// spikes do not restart the count); since() is where that window starts.
+// Rest, judged over the last `hold` of simulated time (the output rows) by two measures, each
+// off when NaN: the liquid's kinetic energy, whose mean over the hold must be below
+// `kineticEnergy` (a mean, so that the spurious currents' spikes do not restart the count),
+// and the spread factor D/D0, whose drift over the hold - the least-squares slope times the
+// hold, over the mean - must be below `spreadDrift` in magnitude (a line creeping toward
+// theta_D at the spurious currents' kinetic energy is not at rest; a row without a base is
+// not at rest). With neither measure, never at rest. since() is where the window starts.
 class RestWatch {
 public:
-  RestWatch(double threshold, double hold) : threshold_(threshold), hold_(hold) {}
-  void add(double time, double kineticEnergy) {
-    rows_.emplace_back(time, kineticEnergy);
-    sum_ += kineticEnergy;
-    // Keep the rows of the last hold (the oldest one at or before time - hold).
-    while (rows_.size() > 1 && rows_[1].first <= time - hold_) sum_ -= rows_.front().second, rows_.pop_front();
-  }
-  bool atRest() const {
-    return !rows_.empty() && rows_.back().first - rows_.front().first >= hold_ && sum_ / rows_.size() < threshold_;
-  }
-  double since() const { return rows_.empty() ? std::nan("") : rows_.front().first; }
+  RestWatch(double kineticEnergy, double spreadDrift, double hold)
+      : kineticEnergy_(kineticEnergy), spreadDrift_(spreadDrift), hold_(hold) {}
+  void add(double time, double kineticEnergy, double spreadFactor = NAN);
+  void add(const Diagnostics& d) { add(d.time, d.kineticEnergyLiquid, d.spreadFactor); }
+  bool atRest() const;
+  // The spread factor's relative drift over the hold (NaN with fewer than two rows or a row
+  // without a base).
+  double spreadDrift() const;
+  double since() const { return rows_.empty() ? std::nan("") : rows_.front().time; }
 
 private:
-  double threshold_, hold_;
-  std::deque<std::pair<double, double>> rows_;  // (time, kinetic energy) over the last hold
-  double sum_ = 0.0;
+  struct Row {
+    double time, kineticEnergy, spreadFactor;
+  };
+  double kineticEnergy_, spreadDrift_, hold_;
+  std::deque<Row> rows_;  // the last hold
 };
 
 // The scene's time.rest as a RestWatch (one that is never at rest without time.rest), and

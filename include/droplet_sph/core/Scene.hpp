@@ -236,11 +236,14 @@ struct Scene {
   std::optional<double> fixedDt;  // empty: adaptive
   double endTime = 1.0;
   // time.rest: the run ends before endTime once the liquid's kinetic energy, averaged over the
-  // last restHold of simulated time (the output rows), is below restKineticEnergy, and the
-  // summary's metrics average over that hold (RestWatch). NaN: off, the run goes to endTime.
+  // last restHold of simulated time (the output rows), is below restKineticEnergy and the
+  // spread factor's drift over it is below restSpreadDrift (RestWatch; each NaN when not
+  // asked for), and the summary's metrics average over that hold. Neither: off, the run goes
+  // to endTime.
   double restKineticEnergy = std::nan("");
+  double restSpreadDrift = std::nan("");
   double restHold = 0.0;
-  bool stopsAtRest() const { return !std::isnan(restKineticEnergy); }
+  bool stopsAtRest() const { return !std::isnan(restKineticEnergy) || !std::isnan(restSpreadDrift); }
   double outputInterval = 0.01;  // timeseries rows
   double frameInterval = 0.1;    // particle frames in run.h5
   bool writeFrames = true;
