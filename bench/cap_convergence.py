@@ -5,7 +5,12 @@ Per resolution 0.5/N the runs started below (n<N>_below) and above (n<N>_above) 
 the circle-fit angle, the base angle and D/D0 against the exact cap of the run's own area,
 their mean over the two sides, and the half-difference (the pinning band's half-width).
 The observed order is the least-squares slope of log |error| on log dx over the resolutions
-after the first (at least two), printed with the finest error."""
+after the first (at least two), printed with the finest error.
+
+With FROM=T in the environment the three measures are the means over t >= T of each run's
+timeseries (run.h5) instead of its summary's window: a long window that averages the
+base's hops between lattice positions (docs/convergence.md). The base angle is then the
+angle of the exact cap of the run's own area whose base is the mean D."""
 import json
 import math
 import os
@@ -25,6 +30,37 @@ def load(n, side):
         return None
     s = json.load(open(p))
     return s if s.get("status") == "finished" else None
+
+
+def cap_spread(theta, area, d0):  # D/D0 of the cap of `area` at angle theta (radians)
+    return 2 * math.sqrt(area / (theta - math.sin(theta) * math.cos(theta))) * math.sin(theta) / d0
+
+
+def base_angle(spread, area, d0):  # its inverse by bisection (D/D0 falls with theta)
+    lo, hi = 1e-3, math.pi - 1e-3
+    for _ in range(100):
+        mid = 0.5 * (lo + hi)
+        lo, hi = (lo, mid) if cap_spread(mid, area, d0) < spread else (mid, hi)
+    return math.degrees(0.5 * (lo + hi))
+
+
+def windowed(n, side, s, t_from):
+    """The summary's three measures as means over t >= t_from of run.h5's timeseries."""
+    import h5py
+    import numpy as np
+    ts = h5py.File(os.path.join(out, "n%d_%s" % (n, side), "run.h5"), "r")["timeseries"]
+    keep = ts["time"][:] >= t_from
+    spread = float(np.mean(ts["spread_factor"][:][keep]))
+    fits = ts["contact_angle_fit_deg"][:][keep]
+    theta = math.radians(s["contact_angle_fit_deg_exact"])
+    d0 = 0.5  # the scene's drop: area pi 0.25^2 / 2, as a half disc of diameter 0.5
+    # The run's own lattice area, from its exact spread: solve cap_spread(theta, A, d0) = exact.
+    area = (s["spread_factor_exact"] * d0 / (2 * math.sin(theta))) ** 2 * (theta - math.sin(theta) * math.cos(theta))
+    return dict(s, spread_factor=spread, contact_angle_base_deg=base_angle(spread, area, d0),
+                contact_angle_fit_deg=float(np.nanmean(fits)) if np.isfinite(fits).any() else None)
+
+
+T_FROM = float(os.environ["FROM"]) if os.environ.get("FROM") else None
 
 
 def diff(v, ref):  # None where the run has no value (a fitted circle that misses the wall)
@@ -55,6 +91,8 @@ for n in ns:
         if s is None:
             print("| 0.5/%d | %s | missing | | | | |" % (n, side))
             continue
+        if T_FROM is not None:
+            s = windowed(n, side, s, T_FROM)
         theta = s["contact_angle_fit_deg_exact"]
         e = {"fit": diff(s["contact_angle_fit_deg"], theta), "base": diff(s["contact_angle_base_deg"], theta),
              "spread": 100 * (s["spread_factor"] / s["spread_factor_exact"] - 1)}

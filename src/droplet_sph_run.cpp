@@ -182,8 +182,8 @@ int main(int argc, char** argv) {
             << ", " << omp_get_max_threads() << " threads\n";
   const std::string angleNote = angleRangeNote(scene.wetting);
   if (!angleNote.empty()) std::cerr << "note: " << angleNote << "\n";
-  const std::string backgroundAdvice = backgroundNote(scene);
-  if (!backgroundAdvice.empty()) std::cerr << "note: " << backgroundAdvice << "\n";
+  for (const std::string& note : {backgroundNote(scene), kernelNote(scene)})
+    if (!note.empty()) std::cerr << "note: " << note << "\n";
 
   Progress progress(scene.endTime);
   DtLimit lastLimit = solver->dtLimit();

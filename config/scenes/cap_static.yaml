@@ -5,11 +5,13 @@
 # the drop's simulated area at theta_D (summary.json *_exact; method: A = R^2 (t - sin t cos t)).
 # The domain must hold the base at the smaller of the two angles plus a kernel support
 # (half-width 0.521 at 30, 0.747 at 15 degrees): widen domain.xmax below 45 degrees.
-# h = 1.6 dx and the background 1.5 alpha / h (`auto`): at h = dx the line pins on the lattice
-# and the two starts stop on either side of theta_D (docs/convergence.md).
+# Wendland C4 at h = 2.4 dx and the background 1.5 alpha / h (`auto`): at the quintic's h = dx
+# the line pins on the lattice and the two starts stop on either side of theta_D, and the
+# quintic wider than 1.32 dx pairs its particles (docs/convergence.md). Rest: over the last 4
+# units of time the kinetic energy averages below 5e-9 and D/D0 drifts by less than 0.1%.
 name: cap_static
 domain: {xmin: 0, xmax: 0.5, ymin: 0, ymax: 0.5}
-resolution: {dx: 0.5/30, kernel: quintic, h_over_dx: 1.6}
+resolution: {dx: 0.5/30, kernel: wendland_c4, h_over_dx: 2.4}
 boundaries: {left: symmetry, right: free_slip, bottom: no_slip, top: free_slip}
 phases:
   liquid: {rho0: 1, mu: 0.15, gamma: 7, c0: 20, background: auto}
@@ -19,5 +21,5 @@ bodies:
   - {shape: cap, phase: liquid, wall: bottom, at: 0, area: 0.09817477, theta_deg: 45}
 surface_tension: {alpha: 1}
 wetting: {model: corrected, theta_deg: 60}
-time: {dt: adaptive, end: 16.0, rest: {kinetic_energy: 2.0e-8, hold: 1.0}}
+time: {dt: adaptive, end: 40.0, rest: {kinetic_energy: 5.0e-9, spread_drift: 1.0e-3, hold: 4.0}}
 output: {interval: 0.02, frame_interval: 4.0}

@@ -156,12 +156,14 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   }
 
   // (b) the local angle at each real contact line: the straight line fitted to the interface
-  // points within 8 h of the line, leaving out those less than dx above the wall (the first
-  // layer, which the wetting model acts on), turned back to the wall along the interface's
-  // curvature: on an arc of radius R the tangent turns by s / R over an arc length s, so the
-  // fitted line, the tangent at its points' centroid a distance s_c from the line, reads the
-  // angle at the wall less s_c / R on a drop (more on a concave meniscus). R is the circle
-  // fit's (a) where that circle meets the wall; without one the line's own angle.
+  // points within 8/3 of a kernel support of the line (8 h for the quintic), and within R / 2
+  // where a circle fit R meets the wall (on a small cap a wider window reaches around the top),
+  // leaving out those less than dx above the wall (the first layer, which the wetting model
+  // acts on), turned back to the wall along the interface's curvature: on an arc of radius R
+  // the tangent turns by s / R over an arc length s, so the fitted line, the tangent at its
+  // points' centroid a distance s_c from the line, reads the angle at the wall less s_c / R on
+  // a drop (more on a concave meniscus). R is the circle fit's (a) where that circle meets the
+  // wall; without one the line's own angle.
   //
   // The foot on the wall: a line is found in the first layer, between two particles at a mean
   // height z above the wall, where the interface meets the wall z cot(theta) farther toward the
@@ -169,7 +171,8 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   // layer, short of the wall's by 2 z cot(theta), an O(dx) error of every D/D0.
   double sumLocal = 0.0;
   int nLocal = 0;
-  const double window = 8.0 * solver.kernel().h();
+  const double reach = 8.0 / 3.0 * solver.kernel().support();
+  const double window = std::isfinite(d.contactAngleFitDeg) ? std::min(reach, 0.5 * d.fitRadius) : reach;
   std::vector<std::pair<double, double>> feet;  // (s, foot toward the gas) of each real line
   for (const ContactLine& cl : lines) {
     if (cl.s < sLo || cl.s > sHi) continue;  // a mirrored image

@@ -824,4 +824,18 @@ std::string backgroundNote(const Scene& scene) {
   return "";
 }
 
+std::string kernelNote(const Scene& scene) {
+  // The quintic spline's |dW/dq| is largest at q = 0.759 (the root of d2W/dq2 in [0, 1]).
+  // Nearer than that a pair's repulsion weakens as the two close: with the lattice's nearest
+  // neighbours at q = dx / h < 0.759 particles fall together in pairs (the pairing
+  // instability, Price 2012, J. Comput. Phys. 231; Dehnen & Aly 2012, MNRAS 425). Wendland
+  // kernels, whose Fourier transforms are non-negative, do not pair at any width.
+  constexpr double kQuinticGradientPeak = 0.759;
+  if (scene.kernel != KernelType::QuinticSpline || 1.0 / scene.hOverDx >= kQuinticGradientPeak) return "";
+  return "resolution.h_over_dx = " + num(scene.hOverDx) + " with kernel quintic puts the nearest neighbours at q = " +
+         num(1.0 / scene.hOverDx) + ", inside the kernel gradient's peak (q = 0.759): particles fall together in " +
+         "pairs over a long run (the pairing instability); use h_over_dx <= " + num(1.0 / kQuinticGradientPeak) +
+         " or kernel wendland_c4";
+}
+
 }  // namespace droplet_sph

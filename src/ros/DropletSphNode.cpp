@@ -117,7 +117,7 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   ROS_INFO("droplet_sph_node: scene '%s', %zu fluid + %zu wall particles, publishing at %.1f Hz in frame '%s'",
            scene_.name.c_str(), solver_->particles().nFluid, solver_->particles().nWall, publishRate_,
            frameId_.c_str());
-  for (const std::string& note : {angleRangeNote(scene_.wetting), backgroundNote(scene_)})
+  for (const std::string& note : {angleRangeNote(scene_.wetting), backgroundNote(scene_), kernelNote(scene_)})
     if (!note.empty()) ROS_WARN("droplet_sph_node: %s", note.c_str());
 }
 
@@ -543,7 +543,7 @@ void DropletSphNode::showInReconfigure(const std::function<void(DropletSphConfig
 
 std::string DropletSphNode::queueScene(std::unique_ptr<Scene> scene, std::optional<SolverState> state) {
   std::string notes;
-  for (const std::string& note : {angleRangeNote(scene->wetting), backgroundNote(*scene)}) {
+  for (const std::string& note : {angleRangeNote(scene->wetting), backgroundNote(*scene), kernelNote(*scene)}) {
     if (note.empty()) continue;
     notes += "; note: " + note;
     ROS_WARN("droplet_sph_node: scene '%s': %s", scene->name.c_str(), note.c_str());

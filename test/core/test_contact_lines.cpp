@@ -108,7 +108,7 @@ TEST(ContactLines, AngleRangeNoteOnlyOutsideTheReachedRange) {
 }
 
 // The base is measured on the wall, not in the first layer. A lattice cap (cap_static at t = 0,
-// dx = 0.5/45, h = 1.6 dx, a whole drop) at 30 and 150 degrees, where the first layer's
+// dx = 0.5/45, Wendland C4 at h = 2.4 dx, a whole drop) at 30 and 150 degrees, where the first layer's
 // crossing, dx / 2 above the wall, lies (dx / 2) |cot theta| = 0.87 dx from the wall's at each
 // line: over eight sub-dx offsets of the cap along the wall (which average out the lattice's
 // +-dx / 2 quantisation of each line) the first layer's base D misses the exact cap's by

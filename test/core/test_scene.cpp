@@ -156,6 +156,21 @@ TEST(Scene, MissingFileIsAClearError) {
 
 // The background-pressure note: the rod at 0.5/30 (alpha / h = 60 < 100) has none; at 0.5/120
 // (alpha / h = 240 > 100) it names the key, the value and what to use (1.5 alpha / h = 360).
+TEST(Scene, AQuinticWiderThanItsGradientsPeakIsNoted) {
+  // dx / h < 0.759 (the quintic's |dW/dq| peak) pairs particles: h/dx 1.3 is outside it, 1.35
+  // inside; a Wendland kernel is noted at no width.
+  auto note = [](const char* kernel, const char* hdx) {
+    return kernelNote(loadSceneText(kValid, {{"resolution.kernel", kernel}, {"resolution.h_over_dx", hdx}}));
+  };
+  EXPECT_EQ(note("quintic", "1.3"), "");
+  EXPECT_NE(note("quintic", "1.35").find("resolution.h_over_dx = 1.35 with kernel quintic puts the nearest neighbours "
+                                         "at q = 0.740741, inside the kernel gradient's peak"),
+            std::string::npos)
+      << note("quintic", "1.35");
+  EXPECT_EQ(note("wendland_c4", "2.4"), "");
+  EXPECT_EQ(note("wendland_c2", "3"), "");
+}
+
 TEST(Scene, BackgroundBelowTheSurfaceStressIsNoted) {
   const std::string rod = test::sourcePath("config/scenes/rod.yaml");
   EXPECT_EQ(backgroundNote(loadSceneFile(rod)), "");

@@ -32,6 +32,49 @@ HardRun run(const std::string& file, const Overrides& o = {}) {
   return r;
 }
 
+// The share of fluid particles whose nearest fluid neighbour is nearer than half a spacing.
+double pairedShare(const Solver& s) {
+  const ParticleSet& ps = s.particles();
+  const PairList& pairs = s.pairs();
+  const double near2 = 0.25 * s.scene().dx * s.scene().dx;
+  size_t paired = 0;
+  for (size_t i = 0; i < ps.nFluid; ++i) {
+    bool p = false;
+    for (uint32_t n = pairs.start[i]; n < pairs.start[i + 1] && !p; ++n)
+      p = static_cast<size_t>(pairs.j[n]) < ps.nFluid && (ps.r[i] - ps.r[pairs.j[n]]).squaredNorm() < near2;
+    paired += p;
+  }
+  return double(paired) / ps.nFluid;
+}
+
+TEST(HardCases, TheCapsKernelKeepsItsParticlesApart) {
+  // The static cap (config/scenes/cap_static.yaml, 0.5/20) to t = 12. The quintic spline at
+  // h = 1.6 dx puts the lattice's neighbours at q = 0.625, inside its gradient's peak (q =
+  // 0.759): there a pair's repulsion weakens as the two close and particles fall together in
+  // pairs (Scene.cpp, kernelNote): about a quarter of the fluid here by t = 12, more than
+  // half at 0.5/30-45, where runs blow up at t = 28-37 once a pair coincides (r_ij = 0).
+  // Wendland C4 at h = 2.4 dx (the same support, 4.8 dx; the scene's) keeps every particle
+  // more than 0.75 dx from its nearest neighbour. Bounds: none paired with Wendland; more than
+  // a tenth with the quintic, so that the measure is seen to detect pairing.
+  Solver* s = nullptr;
+  const Overrides common{{"resolution.dx", "0.5/20"}, {"time.end", "12"}, {"time.rest", ""}};
+  const Scene wendland = loadSceneFile(test::sourcePath("config/scenes/cap_static.yaml"), common);
+  EXPECT_EQ(kernelNote(wendland), "");
+  test::runCaseMetrics(wendland, &s);
+  const double wendlandShare = pairedShare(*s);
+  Overrides quinticSet = common;
+  quinticSet.push_back({"resolution.kernel", "quintic"});
+  quinticSet.push_back({"resolution.h_over_dx", "1.6"});
+  const Scene quintic = loadSceneFile(test::sourcePath("config/scenes/cap_static.yaml"), quinticSet);
+  EXPECT_NE(kernelNote(quintic).find("h_over_dx = 1.6 with kernel quintic"), std::string::npos) << kernelNote(quintic);
+  test::runCaseMetrics(quintic, &s);
+  const double quinticShare = pairedShare(*s);
+  std::cout << "paired within dx/2 at t = 12: wendland_c4 h 2.4 dx " << wendlandShare << ", quintic h 1.6 dx "
+            << quinticShare << "\n";
+  EXPECT_EQ(wendlandShare, 0.0);
+  EXPECT_GT(quinticShare, 0.1);
+}
+
 TEST(HardCases, Coarse25Relax60) {
   // relax60 at dx = 0.5/25 (12.5 particles per radius). Measured with eq12 and the Hu-Adams
   // tensor: 61.2 degrees, D/D0 +1.7%; with the defaults since 2026-12-20 (line force,

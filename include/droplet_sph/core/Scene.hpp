@@ -283,4 +283,8 @@ Scene loadSceneFile(const std::string& path, const Overrides& overrides = {});
 // worse with every refinement at a fixed background; 1.5 alpha / h or more closes it.
 std::string backgroundNote(const Scene& scene);
 
+// "" or a one-line note: the quintic spline wider than h = 1.32 dx, where the lattice's
+// neighbours sit inside its gradient's peak and particles pair (Scene.cpp).
+std::string kernelNote(const Scene& scene);
+
 }  // namespace droplet_sph
