@@ -45,6 +45,31 @@ Vec2 lineDirection(const std::vector<Vec2>& pts) {
 // (cot 5 degrees = 11.4: a line's first-layer height, dx / 2, becomes at most 5.7 dx along it).
 constexpr double kMinFootAngleDeg = 5.0;
 
+// Where the interface near a contact line meets the wall, along the wall from the line
+// toward the gas: the arc of the fit's radius R through the line's interface points `near`,
+// cut with the wall. Points p = T + u t + (u^2 / 2R) n on an arc about its point T (t the
+// tangent, the fitted line `chord`; n toward the centre; u from T along t) have their
+// centroid at T + <u^2> / (2R) n: so T = centroid - <u^2> / (2R) n and the centre T + R n.
+// It reads the foot from the interface above the first layer, where the particles of the
+// first layer, held by the wall and spaced wider at the line, do not mark it. NaN where the
+// arc misses the wall or lands farther than the points reach.
+double footOfArc(const Wall& w, const ContactLine& cl, const std::vector<Vec2>& near, const Vec2& centroid,
+                 const Vec2& chord, double R, bool concave, double reach) {
+  Vec2 n(-chord.y(), chord.x());  // across the interface, into the liquid
+  if (n.dot(cl.towardGas) > 0) n = -n;
+  if (concave) n = -n;            // a meniscus curves about a centre in the gas
+  double u2 = 0.0;
+  for (const Vec2& p : near) u2 += std::pow((p - centroid).dot(chord), 2);
+  u2 /= double(near.size());
+  const Vec2 c = centroid + (R - u2 / (2 * R)) * n;
+  const double hc = w.height(c);
+  if (!(R > std::abs(hc))) return NAN;
+  // The wall crossing on the gas's side of the centre for a drop, the liquid's for a meniscus.
+  const double sign = cl.gasTowardPlusS() ? 1.0 : -1.0;
+  const double foot = sign * (w.s(c) + (concave ? -sign : sign) * std::sqrt(R * R - hc * hc) - cl.s);
+  return std::abs(foot) < reach ? foot : NAN;
+}
+
 // The contact-angle, spread, shear and normal diagnostics of method.md 4.
 void measureWetting(const Solver& solver, Diagnostics& d) {
   const Scene& scene = solver.scene();
@@ -177,6 +202,7 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   for (const ContactLine& cl : lines) {
     if (cl.s < sLo || cl.s > sHi) continue;  // a mirrored image
     LineView view{cl.point, cl.towardGas, cl.wallNormal};
+    double arcFoot = NAN;
     std::vector<Vec2> near;
     Vec2 centroid = Vec2::Zero();
     for (size_t k = 0; k < nReal; ++k)
@@ -194,14 +220,17 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
       view.localDeg = theta * kDeg;
       (cl.gasTowardPlusS() ? d.contactAngleRightDeg : d.contactAngleLeftDeg) = view.localDeg;
       sumLocal += view.localDeg, ++nLocal;
+      if (std::isfinite(d.contactAngleFitDeg)) arcFoot = footOfArc(w, cl, near, centroid, chord, d.fitRadius, d.liquidOutsideFit, window);
     }
     const double theta = std::isfinite(view.localDeg) ? view.localDeg : d.contactAngleFitDeg;
     double foot = 0.0;
-    if (std::isfinite(theta)) {
+    if (std::isfinite(arcFoot)) {
+      foot = arcFoot;
+    } else if (std::isfinite(theta)) {
       const double t = std::clamp(theta, kMinFootAngleDeg, 180.0 - kMinFootAngleDeg) / kDeg;
       foot = std::max(cl.layerHeight, 0.0) / std::tan(t);
-      view.point = w.closest(w.at(cl.s + (cl.gasTowardPlusS() ? foot : -foot))).point;
     }
+    if (foot != 0.0 || std::isfinite(theta)) view.point = w.closest(w.at(cl.s + (cl.gasTowardPlusS() ? foot : -foot))).point;
     feet.emplace_back(cl.s, foot);
     d.lineViews.push_back(view);
   }

@@ -104,3 +104,42 @@ TEST(Wetting, CorrectedReaches120AndThreePhaseLeavesNinetyTowardIt) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Wetting, CapBaseErrorFallsAtEachRefinement) {
+  // The 60-degree static cap (config/scenes/cap_static.yaml: Wendland C4 at h = 2.4 dx, the
+  // background 1.5 alpha / h, run to rest or t = 40) started at 45 degrees, at dx = 0.5/25,
+  // 0.5/30, 0.5/45, against the exact cap of its own lattice area: D/D0 with the base on the
+  // wall (each foot where the arc through the line's interface points meets it). The error
+  // must keep its sign and fall at each step, with an observed order (the least-squares slope
+  // of log |error| on log dx) of at least 1: the study (bench/cap_convergence.sh) measured
+  // about 2 from 0.5/25 to 0.5/65 for both starts. A sign change, an error that stalls (as
+  // the first layer's base did, +0.7 to +0.9% at every resolution) or one that falls slower
+  // than dx fails.
+  std::vector<double> logDx, logErr;
+  double last = 0.0;
+  for (const int n : {25, 30, 45}) {
+    const Scene scene = loadSceneFile(test::sourcePath("config/scenes/cap_static.yaml"),
+                                      {{"resolution.dx", "0.5/" + std::to_string(n)}, {"domain.xmax", "0.6"},
+                                       {"bodies.0.theta_deg", "45"}});
+    auto m = test::runCaseMetrics(scene);
+    const double err = m.at("spread_factor") / m.at("spread_factor_exact") - 1;
+    std::cout << "cap 60 from 45, dx 0.5/" << n << ": D/D0 " << m.at("spread_factor") << " (exact "
+              << m.at("spread_factor_exact") << ", error " << 100 * err << "%), circle fit " << m.at("contact_angle_fit_deg")
+              << ", at rest " << m.at("at_rest") << "\n";
+    if (last != 0.0) {
+      EXPECT_GT(err * last, 0.0) << n << ": the error changed sign";
+      EXPECT_LT(std::abs(err), std::abs(last)) << n;
+    }
+    last = err;
+    logDx.push_back(std::log(0.5 / n)), logErr.push_back(std::log(std::abs(err)));
+  }
+  const double mx = (logDx[0] + logDx[1] + logDx[2]) / 3, my = (logErr[0] + logErr[1] + logErr[2]) / 3;
+  double sxy = 0, sxx = 0;
+  for (int k = 0; k < 3; ++k) sxy += (logDx[k] - mx) * (logErr[k] - my), sxx += (logDx[k] - mx) * (logDx[k] - mx);
+  std::cout << "cap 60 from 45: observed order of D/D0 " << sxy / sxx << "\n";
+  EXPECT_GE(sxy / sxx, 1.0);
+}
+
+}  // namespace
