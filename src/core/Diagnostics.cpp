@@ -41,20 +41,25 @@ Vec2 lineDirection(const std::vector<Vec2>& pts) {
   return es.eigenvectors().col(1);
 }
 
+// A line slower than this capillary number (mu U / alpha) takes its foot from the fitted
+// circle's arc (footOfArc).
+constexpr double kArcCapillaryNumber = 1e-3;
+
 // The foot of a line is moved to the wall along an interface at no less than this angle to it
 // (cot 5 degrees = 11.4: a line's first-layer height, dx / 2, becomes at most 5.7 dx along it).
 constexpr double kMinFootAngleDeg = 5.0;
 
 // Where the interface near a contact line meets the wall, along the wall from the line
 // toward the gas: the arc of the fit's radius R through the line's interface points `near`,
-// cut with the wall. Points p = T + u t + (u^2 / 2R) n on an arc about its point T (t the
-// tangent, the fitted line `chord`; n toward the centre; u from T along t) have their
-// centroid at T + <u^2> / (2R) n: so T = centroid - <u^2> / (2R) n and the centre T + R n.
-// It reads the foot from the interface above the first layer, where the particles of the
-// first layer, held by the wall and spaced wider at the line, do not mark it. NaN where the
-// arc misses the wall or lands farther than the points reach.
-double footOfArc(const Wall& w, const ContactLine& cl, const std::vector<Vec2>& near, const Vec2& centroid,
-                 const Vec2& chord, double R, bool concave, double reach) {
+// cut with the wall's tangent line at the line. Points p = T + u t + (u^2 / 2R) n on an arc
+// about its point T (t the tangent, the fitted line `chord`; n toward the centre; u from T
+// along t) have their centroid at T + <u^2> / (2R) n: so T = centroid - <u^2> / (2R) n and
+// the centre T + R n. It reads the foot from the interface above the first layer, where the
+// particles of the first layer, held by the wall and spaced wider at the line, do not mark it.
+// NaN where the points do not lie on that arc (an RMS distance above dx / 2), where it misses
+// the wall, or where its foot lands farther than the points reach.
+double footOfArc(const ContactLine& cl, const std::vector<Vec2>& near, const Vec2& centroid, const Vec2& chord,
+                 double R, bool concave, double reach, double dx) {
   Vec2 n(-chord.y(), chord.x());  // across the interface, into the liquid
   if (n.dot(cl.towardGas) > 0) n = -n;
   if (concave) n = -n;            // a meniscus curves about a centre in the gas
@@ -62,11 +67,14 @@ double footOfArc(const Wall& w, const ContactLine& cl, const std::vector<Vec2>& 
   for (const Vec2& p : near) u2 += std::pow((p - centroid).dot(chord), 2);
   u2 /= double(near.size());
   const Vec2 c = centroid + (R - u2 / (2 * R)) * n;
-  const double hc = w.height(c);
+  double off2 = 0.0;
+  for (const Vec2& p : near) off2 += std::pow((p - c).norm() - R, 2);
+  if (off2 / double(near.size()) > 0.25 * dx * dx) return NAN;
+  const double hc = (c - cl.point).dot(cl.wallNormal), sc = (c - cl.point).dot(cl.wallTangent);
   if (!(R > std::abs(hc))) return NAN;
   // The wall crossing on the gas's side of the centre for a drop, the liquid's for a meniscus.
   const double sign = cl.gasTowardPlusS() ? 1.0 : -1.0;
-  const double foot = sign * (w.s(c) + (concave ? -sign : sign) * std::sqrt(R * R - hc * hc) - cl.s);
+  const double foot = sign * (sc + (concave ? -sign : sign) * std::sqrt(R * R - hc * hc));
   return std::abs(foot) < reach ? foot : NAN;
 }
 
@@ -197,6 +205,10 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   double sumLocal = 0.0;
   int nLocal = 0;
   const double reach = 8.0 / 3.0 * solver.kernel().support();
+  // The fitted circle is the interface's shape near a line at rest only: a moving line bends
+  // it within its viscous region (Cox-Voinov, theta^3 - theta_s^3 = 9 Ca ln(L / lambda)).
+  const double ca = scene.wetting.model != WettingProps::Model::None ? solver.wetting().lineCapillaryNumber() : NAN;
+  const bool lineAtRest = std::abs(ca) < kArcCapillaryNumber;
   const double window = std::isfinite(d.contactAngleFitDeg) ? std::min(reach, 0.5 * d.fitRadius) : reach;
   std::vector<std::pair<double, double>> feet;  // (s, foot toward the gas) of each real line
   for (const ContactLine& cl : lines) {
@@ -220,16 +232,19 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
       view.localDeg = theta * kDeg;
       (cl.gasTowardPlusS() ? d.contactAngleRightDeg : d.contactAngleLeftDeg) = view.localDeg;
       sumLocal += view.localDeg, ++nLocal;
-      if (std::isfinite(d.contactAngleFitDeg)) arcFoot = footOfArc(w, cl, near, centroid, chord, d.fitRadius, d.liquidOutsideFit, window);
+      if (std::isfinite(d.contactAngleFitDeg) && lineAtRest)
+        arcFoot = footOfArc(cl, near, centroid, chord, d.fitRadius, d.liquidOutsideFit, window, dx);
     }
     const double theta = std::isfinite(view.localDeg) ? view.localDeg : d.contactAngleFitDeg;
+    // The layer's foot, z cot(theta); the arc's where there is one within dx of it (the
+    // layer's crossing is off by a fraction of its spacing; an arc farther off is not this
+    // interface's, e.g. the rim of a spreading lamella).
     double foot = 0.0;
-    if (std::isfinite(arcFoot)) {
-      foot = arcFoot;
-    } else if (std::isfinite(theta)) {
+    if (std::isfinite(theta)) {
       const double t = std::clamp(theta, kMinFootAngleDeg, 180.0 - kMinFootAngleDeg) / kDeg;
       foot = std::max(cl.layerHeight, 0.0) / std::tan(t);
     }
+    if (std::isfinite(arcFoot) && std::abs(arcFoot - foot) <= dx) foot = arcFoot;
     if (foot != 0.0 || std::isfinite(theta)) view.point = w.closest(w.at(cl.s + (cl.gasTowardPlusS() ? foot : -foot))).point;
     feet.emplace_back(cl.s, foot);
     d.lineViews.push_back(view);

@@ -114,9 +114,10 @@ TEST(ContactLines, AngleRangeNoteOnlyOutsideTheReachedRange) {
 // at each line: over eight sub-dx offsets of the cap along the wall (which average out the
 // lattice's +-dx / 2 quantisation of each line) the first layer's base D misses the exact cap's
 // by 2 (dx / 2) cot theta = +-1.73 dx in the mean, and the base on the wall must not: its mean
-// error is held below 0.5 dx, under a third of that bias. (Each foot is where the arc through
-// the line's interface points meets the wall, and on a staircase those points, midpoints of
-// lattice neighbours, sit up to dx / 2 off the circle.)
+// error is held below 0.35 dx, a fifth of that bias. (At t = 0 no line speed is known, so each
+// foot is the layer's z cot theta along the staircase's local angle, a few degrees off: 0.05 dx
+// of foot per degree at 30. The arc's foot of a line at rest is checked by
+// validation.Wetting.CapBaseErrorFallsAtEachRefinement.)
 TEST(ContactLines, BaseIsOnTheWallNotInTheFirstLayer) {
   const double dx = 0.5 / 45;
   for (const double deg : {30.0, 150.0}) {
@@ -146,7 +147,7 @@ TEST(ContactLines, BaseIsOnTheWallNotInTheFirstLayer) {
     std::cout << deg << " degrees: base error in the first layer " << layerErr / dx << " dx, on the wall " << wallErr / dx
               << " dx\n";
     EXPECT_NEAR(layerErr, -bias, 0.35 * dx) << deg;  // the first layer's base: the bias is there
-    EXPECT_NEAR(wallErr, 0.0, 0.5 * dx) << deg;
+    EXPECT_NEAR(wallErr, 0.0, 0.35 * dx) << deg;
   }
 }
 
