@@ -180,9 +180,7 @@ int main(int argc, char** argv) {
   std::cerr << "droplet_sph_run: scene '" << scene.name << "': " << ps.nFluid << " fluid + " << ps.nWall
             << " wall particles, kernel " << kernelTypeName(scene.kernel) << " h/dx " << scene.hOverDx
             << ", " << omp_get_max_threads() << " threads\n";
-  const std::string angleNote = angleRangeNote(scene.wetting);
-  if (!angleNote.empty()) std::cerr << "note: " << angleNote << "\n";
-  for (const std::string& note : {backgroundNote(scene), kernelNote(scene)})
+  for (const std::string& note : {angleRangeNote(scene.wetting), backgroundNote(scene), kernelNote(scene)})
     if (!note.empty()) std::cerr << "note: " << note << "\n";
 
   Progress progress(scene.endTime);

@@ -1,5 +1,7 @@
 #include "droplet_sph/core/Analysis.hpp"
 
+#include "droplet_sph/core/DynamicAngle.hpp"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -407,12 +409,11 @@ void RestWatch::add(double time, double kineticEnergy, double spreadFactor) {
 
 double RestWatch::spreadDrift() const {
   if (rows_.size() < 2) return NAN;
-  double t = 0, s = 0;
-  for (const Row& r : rows_) t += r.time, s += r.spreadFactor;
-  const double n = rows_.size(), tMean = t / n, sMean = s / n;
-  double ts = 0, tt = 0;
-  for (const Row& r : rows_) ts += (r.time - tMean) * (r.spreadFactor - sMean), tt += (r.time - tMean) * (r.time - tMean);
-  return ts / tt * hold_ / sMean;  // NaN if a row has no base
+  double s = 0;
+  for (const Row& r : rows_) s += r.spreadFactor;
+  const double slope = leastSquaresSlope(rows_.size(), [&](size_t k) { return rows_[k].time; },
+                                         [&](size_t k) { return rows_[k].spreadFactor; });
+  return slope * hold_ / (s / rows_.size());  // NaN if a row has no base
 }
 
 bool RestWatch::atRest() const {

@@ -199,9 +199,10 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
   // wall; without one the line's own angle.
   //
   // The foot on the wall: a line is found in the first layer, between two particles at a mean
-  // height z above the wall, where the interface meets the wall z cot(theta) farther toward the
-  // gas (theta the line's local angle, else the fit's). Without it the base is that of the first
-  // layer, short of the wall's by 2 z cot(theta), an O(dx) error of every D/D0.
+  // height z above the wall; for a line at rest its foot is where the arc through its own
+  // interface points meets the wall (footOfArc), otherwise z cot(theta) farther toward the gas
+  // (theta the line's local angle, else the fit's). Without a foot the base is that of the
+  // first layer, short of the wall's by 2 z cot(theta), an O(dx) error of every D/D0.
   double sumLocal = 0.0;
   int nLocal = 0;
   const double reach = 8.0 / 3.0 * solver.kernel().support();
@@ -240,12 +241,12 @@ void measureWetting(const Solver& solver, Diagnostics& d) {
     // layer's crossing is off by a fraction of its spacing; an arc farther off is not this
     // interface's, e.g. the rim of a spreading lamella).
     double foot = 0.0;
-    if (std::isfinite(theta)) {
+    if (std::isfinite(theta)) {  // always, where there is an arc: it needs the fit and a local angle
       const double t = std::clamp(theta, kMinFootAngleDeg, 180.0 - kMinFootAngleDeg) / kDeg;
       foot = std::max(cl.layerHeight, 0.0) / std::tan(t);
+      if (std::isfinite(arcFoot) && std::abs(arcFoot - foot) <= dx) foot = arcFoot;
+      view.point = w.closest(w.at(cl.s + (cl.gasTowardPlusS() ? foot : -foot))).point;
     }
-    if (std::isfinite(arcFoot) && std::abs(arcFoot - foot) <= dx) foot = arcFoot;
-    if (foot != 0.0 || std::isfinite(theta)) view.point = w.closest(w.at(cl.s + (cl.gasTowardPlusS() ? foot : -foot))).point;
     feet.emplace_back(cl.s, foot);
     d.lineViews.push_back(view);
   }

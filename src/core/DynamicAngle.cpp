@@ -37,13 +37,7 @@ double SlopeFilter::slope() const {
   const size_t n = samples_.size();
   if (n < 2 || samples_.back().t - samples_.front().t < 0.1 * window_)
     return std::numeric_limits<double>::quiet_NaN();
-  // Centred sums for round-off safety.
-  double tm = 0, vm = 0;
-  for (const Sample& s : samples_) tm += s.t, vm += s.value;
-  tm /= n, vm /= n;
-  double stt = 0, stv = 0;
-  for (const Sample& s : samples_) stt += (s.t - tm) * (s.t - tm), stv += (s.t - tm) * (s.value - vm);
-  return stt > 0 ? stv / stt : std::numeric_limits<double>::quiet_NaN();
+  return leastSquaresSlope(n, [&](size_t k) { return samples_[k].t; }, [&](size_t k) { return samples_[k].value; });
 }
 
 }  // namespace droplet_sph

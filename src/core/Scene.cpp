@@ -833,7 +833,8 @@ std::string kernelNote(const Scene& scene) {
   constexpr double kQuinticGradientPeak = 0.759;
   if (scene.kernel != KernelType::QuinticSpline || 1.0 / scene.hOverDx >= kQuinticGradientPeak) return "";
   return "resolution.h_over_dx = " + num(scene.hOverDx) + " with kernel quintic puts the nearest neighbours at q = " +
-         num(1.0 / scene.hOverDx) + ", inside the kernel gradient's peak (q = 0.759): particles fall together in " +
+         num(1.0 / scene.hOverDx) + ", inside the kernel gradient's peak (q = " + num(kQuinticGradientPeak) +
+         "): particles fall together in " +
          "pairs over a long run (the pairing instability); use h_over_dx <= " + num(1.0 / kQuinticGradientPeak) +
          " or kernel wendland_c4";
 }

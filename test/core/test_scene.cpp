@@ -154,8 +154,6 @@ TEST(Scene, MissingFileIsAClearError) {
 
 }  // namespace
 
-// The background-pressure note: the rod at 0.5/30 (alpha / h = 60 < 100) has none; at 0.5/120
-// (alpha / h = 240 > 100) it names the key, the value and what to use (1.5 alpha / h = 360).
 TEST(Scene, AQuinticWiderThanItsGradientsPeakIsNoted) {
   // dx / h < 0.759 (the quintic's |dW/dq| peak) pairs particles: h/dx 1.3 is outside it, 1.35
   // inside; a Wendland kernel is noted at no width.
@@ -171,6 +169,8 @@ TEST(Scene, AQuinticWiderThanItsGradientsPeakIsNoted) {
   EXPECT_EQ(note("wendland_c2", "3"), "");
 }
 
+// The background-pressure note: the rod at 0.5/30 (alpha / h = 60 < 100) has none; at 0.5/120
+// (alpha / h = 240 > 100) it names the key, the value and what to use (1.5 alpha / h = 360).
 TEST(Scene, BackgroundBelowTheSurfaceStressIsNoted) {
   const std::string rod = test::sourcePath("config/scenes/rod.yaml");
   EXPECT_EQ(backgroundNote(loadSceneFile(rod)), "");

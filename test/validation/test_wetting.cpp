@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "../core/TestUtil.hpp"
+#include "droplet_sph/core/DynamicAngle.hpp"
 
 using namespace droplet_sph;
 
@@ -103,10 +104,6 @@ TEST(Wetting, CorrectedReaches120AndThreePhaseLeavesNinetyTowardIt) {
   expectClean(t);
 }
 
-}  // namespace
-
-namespace {
-
 TEST(Wetting, CapBaseErrorFallsAtEachRefinement) {
   // The 60-degree static cap (config/scenes/cap_static.yaml: Wendland C4 at h = 2.4 dx, the
   // background 1.5 alpha / h, run to rest or t = 40) started at 45 degrees, at dx = 0.5/25,
@@ -135,11 +132,9 @@ TEST(Wetting, CapBaseErrorFallsAtEachRefinement) {
     last = err;
     logDx.push_back(std::log(0.5 / n)), logErr.push_back(std::log(std::abs(err)));
   }
-  const double mx = (logDx[0] + logDx[1] + logDx[2]) / 3, my = (logErr[0] + logErr[1] + logErr[2]) / 3;
-  double sxy = 0, sxx = 0;
-  for (int k = 0; k < 3; ++k) sxy += (logDx[k] - mx) * (logErr[k] - my), sxx += (logDx[k] - mx) * (logDx[k] - mx);
-  std::cout << "cap 60 from 45: observed order of D/D0 " << sxy / sxx << "\n";
-  EXPECT_GE(sxy / sxx, 1.0);
+  const double order = leastSquaresSlope(logDx.size(), [&](size_t k) { return logDx[k]; }, [&](size_t k) { return logErr[k]; });
+  std::cout << "cap 60 from 45: observed order of D/D0 " << order << "\n";
+  EXPECT_GE(order, 1.0);
 }
 
 }  // namespace

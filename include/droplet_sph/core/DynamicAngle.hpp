@@ -1,7 +1,9 @@
 // Dynamic contact angle (paper section 4.5, method.md 3): Hoffman's function (eq. 17), its
 // inverse, Kistler's law (eq. 16), and the contact-line speed from the measured spread radius.
 #pragma once
+#include <cstddef>
 #include <deque>
+#include <limits>
 #include <utility>
 
 namespace droplet_sph {
@@ -15,6 +17,18 @@ double hoffmanInverse(double theta);
 // it rests or recedes (Ca <= 0; a signed Ca would reach theta_D = 0, full wetting, as soon as
 // |Ca| > f_H^-1(theta_e)).
 double kistlerAngle(double capillaryNumber, double thetaE);
+
+// The least-squares slope dv/dt of n samples (t(k), v(k)), from centred sums (round-off
+// safe); NaN unless the times differ.
+template <class Time, class Value>
+double leastSquaresSlope(size_t n, Time t, Value v) {
+  double tm = 0, vm = 0;
+  for (size_t k = 0; k < n; ++k) tm += t(k), vm += v(k);
+  tm /= n, vm /= n;
+  double stt = 0, stv = 0;
+  for (size_t k = 0; k < n; ++k) stt += (t(k) - tm) * (t(k) - tm), stv += (t(k) - tm) * (v(k) - vm);
+  return stt > 0 ? stv / stt : std::numeric_limits<double>::quiet_NaN();
+}
 
 // Rate of change of a noisy signal (the spread radius, which moves in jumps of about dx as
 // the outermost liquid particle changes): the least-squares slope of the samples of the last
