@@ -13,6 +13,7 @@
 #include <optional>
 #include <string>
 
+#include "droplet_sph/core/Analysis.hpp"
 #include "droplet_sph/core/Checkpoint.hpp"
 #include "droplet_sph/core/Recorder.hpp"
 #include "droplet_sph/core/Scene.hpp"
@@ -180,7 +181,7 @@ int main(int argc, char** argv) {
   std::cerr << "droplet_sph_run: scene '" << scene.name << "': " << ps.nFluid << " fluid + " << ps.nWall
             << " wall particles, kernel " << kernelTypeName(scene.kernel) << " h/dx " << scene.hOverDx
             << ", " << omp_get_max_threads() << " threads\n";
-  for (const std::string& note : {angleRangeNote(scene.wetting), backgroundNote(scene), kernelNote(scene)})
+  for (const std::string& note : {angleRangeNote(scene.wetting), backgroundNote(scene), kernelNote(scene), capBaseNote(scene)})
     if (!note.empty()) std::cerr << "note: " << note << "\n";
 
   Progress progress(scene.endTime);

@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 
 namespace droplet_sph {
@@ -183,6 +184,32 @@ std::complex<double> dropModeExact(int n, double alpha, double rhoIn, double muI
 Cap exactCap(double area, double theta) {
   const double R = std::sqrt(area / (theta - std::sin(theta) * std::cos(theta)));
   return {R, 2 * R * std::sin(theta), R * (1 - std::cos(theta))};
+}
+
+std::string capBaseNote(const Scene& scene) {
+  // A contact line's band - the interface's colour gradient, the wall colour extended along
+  // theta_D and the line force - reaches a kernel support around it. Where the base is not
+  // wider than the two lines' bands the line is not held at theta_D: the base and the wedge
+  // of the other phase under the interface are smoothed together.
+  const WettingProps& w = scene.wetting;
+  if (w.model != WettingProps::Model::Corrected || w.closure != WettingProps::Closure::LineForce ||
+      w.law != WettingProps::AngleLaw::Static)
+    return "";
+  const double support = kernelSupportInH(scene.kernel) * scene.h();
+  for (size_t k = 0; k < scene.bodies.size(); ++k) {
+    const Body& b = scene.bodies[k];
+    if (b.shape != Body::Shape::Cap || b.capOn != Body::CapOn::Face || b.phase != kLiquid) continue;
+    const double half = 0.5 * exactCap(b.area, w.thetaDeg * kPi / 180.0).wetted;
+    if (half >= kCapBaseSupports * support) continue;
+    char buf[400];
+    std::snprintf(buf, sizeof buf,
+                  "bodies.%zu: at theta_D = %g degrees the cap's base half-width %.4g is %.2f kernel supports, under %g: "
+                  "the line's error grows as the base narrows (D/D0 off by ~2%% at 1.6 supports, ~6%% at 1.4, "
+                  "20-80%% at 1.1); use resolution.dx <= %.4g",
+                  k, w.thetaDeg, half, half / support, kCapBaseSupports, scene.dx * half / (kCapBaseSupports * support));
+    return buf;
+  }
+  return "";
 }
 
 Cap exactWedgeCap(double area, double phi, double theta) {

@@ -1,5 +1,6 @@
 #include "droplet_sph/ros/DropletSphNode.hpp"
 
+#include "droplet_sph/core/Analysis.hpp"
 #include "droplet_sph/core/Checkpoint.hpp"
 #include "droplet_sph/core/Wetting.hpp"
 
@@ -117,7 +118,7 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   ROS_INFO("droplet_sph_node: scene '%s', %zu fluid + %zu wall particles, publishing at %.1f Hz in frame '%s'",
            scene_.name.c_str(), solver_->particles().nFluid, solver_->particles().nWall, publishRate_,
            frameId_.c_str());
-  for (const std::string& note : {angleRangeNote(scene_.wetting), backgroundNote(scene_), kernelNote(scene_)})
+  for (const std::string& note : {angleRangeNote(scene_.wetting), backgroundNote(scene_), kernelNote(scene_), capBaseNote(scene_)})
     if (!note.empty()) ROS_WARN("droplet_sph_node: %s", note.c_str());
 }
 
@@ -442,8 +443,10 @@ void DropletSphNode::applyAngle(const SetContactAngle::Request& req, SetContactA
                             : "theta_D = " + std::to_string(req.theta_deg) + " degrees from the next step";
     }
     res.success = true;
-    const std::string note = angleRangeNote(asked);
-    if (!note.empty()) {
+    Scene askedScene = scene;
+    askedScene.wetting = asked;
+    for (const std::string& note : {angleRangeNote(asked), capBaseNote(askedScene)}) {
+      if (note.empty()) continue;
       res.message += "; note: " + note;
       ROS_WARN("droplet_sph_node: %s", note.c_str());
     }
@@ -543,7 +546,7 @@ void DropletSphNode::showInReconfigure(const std::function<void(DropletSphConfig
 
 std::string DropletSphNode::queueScene(std::unique_ptr<Scene> scene, std::optional<SolverState> state) {
   std::string notes;
-  for (const std::string& note : {angleRangeNote(scene->wetting), backgroundNote(*scene), kernelNote(*scene)}) {
+  for (const std::string& note : {angleRangeNote(scene->wetting), backgroundNote(*scene), kernelNote(*scene), capBaseNote(*scene)}) {
     if (note.empty()) continue;
     notes += "; note: " + note;
     ROS_WARN("droplet_sph_node: scene '%s': %s", scene->name.c_str(), note.c_str());

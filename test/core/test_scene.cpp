@@ -6,6 +6,7 @@
 #include <random>
 
 #include "TestUtil.hpp"
+#include "droplet_sph/core/Analysis.hpp"
 
 using namespace droplet_sph;
 
@@ -167,6 +168,26 @@ TEST(Scene, AQuinticWiderThanItsGradientsPeakIsNoted) {
       << note("quintic", "1.35");
   EXPECT_EQ(note("wendland_c4", "2.4"), "");
   EXPECT_EQ(note("wendland_c2", "3"), "");
+}
+
+// The cap-base note: cap_static.yaml's cap (A = 0.09817477) at theta_D = 160 has R = 0.17756
+// and a base half-width R sin 20 = 0.060729; at 0.5/45 that is 0.060729 / (4.8 dx) = 1.1387
+// supports of Wendland C4 at h = 2.4 dx, under 2: noted, with dx <= 0.5/45 * 1.1387 / 2 =
+// 0.006326. At 0.5/90 (2.28 supports) it is not. The note reads theta_D, not the start angle:
+// a cap started at 160 and held at 60 (half-width 0.346, 6.5 supports) draws none.
+TEST(Scene, ACapBaseNarrowerThanTwoKernelSupportsIsNoted) {
+  const std::string cap = test::sourcePath("config/scenes/cap_static.yaml");
+  auto note = [&](const char* theta, const char* start, const char* dx) {
+    return capBaseNote(loadSceneFile(cap, {{"wetting.theta_deg", theta}, {"bodies.0.theta_deg", start},
+                                           {"resolution.dx", dx}}));
+  };
+  const std::string narrow = note("160", "150", "0.5/45");
+  EXPECT_NE(narrow.find("bodies.0: at theta_D = 160 degrees the cap's base half-width 0.06073 is 1.14 kernel "
+                        "supports, under 2"),
+            std::string::npos) << narrow;
+  EXPECT_NE(narrow.find("use resolution.dx <= 0.006326"), std::string::npos) << narrow;
+  EXPECT_EQ(note("160", "150", "0.5/90"), "");
+  EXPECT_EQ(note("60", "160", "0.5/45"), "");
 }
 
 // The background-pressure note: the rod at 0.5/30 (alpha / h = 60 < 100) has none; at 0.5/120

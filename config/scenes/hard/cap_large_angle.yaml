@@ -2,7 +2,7 @@
 # (pi 0.25^2 / 2, D0 = 0.5) as a half cap at x = 0 (symmetry) on a no-slip floor at theta_deg
 # of the body, held at wetting.theta_deg. With both equal the case asks whether the closure
 # keeps the exact equilibrium (bench/angle_range.sh START=exact); the 0.5 x 0.5 domain leaves
-# 0.15 of gas above a 170-degree cap (height 0.351). The closure is the default (eq12) unless set.
+# 0.15 of gas above a 170-degree cap (height 0.351). The closure is the default (line_force).
 name: cap_large_angle
 domain: {xmin: 0, xmax: 0.5, ymin: 0, ymax: 0.5}
 resolution: {dx: 0.5/45, kernel: quintic, h_over_dx: 1.0}

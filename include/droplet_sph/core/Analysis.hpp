@@ -64,6 +64,12 @@ struct Cap {
 // On a flat wall: A = R^2 (theta - sin theta cos theta), wetted 2 R sin theta,
 // height R (1 - cos theta).
 Cap exactCap(double area, double theta);
+// "" unless a liquid cap body on a flat wall, held at a static theta_D by the line-force
+// closure, has at theta_D a base whose half-width is under kCapBaseSupports kernel supports;
+// then a one-line note naming the body, its half-width in supports and the dx that gives it
+// that many (docs/convergence.md, "What the error is made of").
+constexpr double kCapBaseSupports = 2.0;
+std::string capBaseNote(const Scene& scene);
 // In a 90-degree corner of two walls with theta on both: exactWedgeCap at phi = 90 degrees
 // measured along one wall (wetted L from the corner, height above that wall). Only for
 // theta > 45 degrees (the arc bulges out of the corner); NaN fields below, where the surface
