@@ -17,7 +17,7 @@ out = sys.argv[1]
 cases = sys.argv[2:] or ["theta15", "theta175", "ratio1000", "sessile90_long", "coarse25", "corner60",
                          "merge60", "glycerin"]
 
-print("| case | fluid particles | steps | wall s | status | max mass drift liquid / gas | max wall penetrations | all finite | angle fit (exact) | D/D0 (exact) | note |")
+print("| case | fluid particles | steps | wall s | status | max mass drift liquid / gas | wall reflections | all finite | angle fit (exact) | D/D0 (exact) | note |")
 print("|---|---|---|---|---|---|---|---|---|---|---|")
 for name in cases:
     d = os.path.join(out, name)
@@ -51,4 +51,4 @@ for name in cases:
         note = (note + " " if note else "") + str(s.get("error", ""))[:120]
     print("| %s | %d | %d | %.0f | %s | %.1e / %.1e | %d | %s | %s | %s | %s |" % (
         name, s["particles"], s["steps"], s["wall_time_s"], s["status"], drift[0], drift[1],
-        int(np.max(ts["wall_penetrations"])), "yes" if finite else "NO", angle, spread, note))
+        int(np.max(ts["wall_reflections"])), "yes" if finite else "NO", angle, spread, note))

@@ -12,12 +12,11 @@
 # (about three particle spacings of travel at 1 m/s).
 name: impact_glycerin
 domain: {xmin: 0, xmax: 7.35e-3, ymin: 0, ymax: 4.9e-3}
-# The run is marginal at this resolution: with the default re-sort every 100 steps a gas
-# particle trapped at the wall under the advancing line is pushed through the floor at 0.77 ms
-# (2026-12-17, commits 19735eb..); re-sorting every 25 steps (the order of the sums, round-off
-# only) it runs to the end: max D/D0 1.959 at 6.02 ms (eq. 15: 1.170 / 2.140), no wall
-# penetration (bench/RESULTS.md, free-surface liquid).
-resolution: {dx: 1.225e-3/20, kernel: quintic, h_over_dx: 1.0, sort_interval: 25}
+# Gas trapped under the advancing line is pressed onto the floor; walls are impermeable (a
+# particle a step would carry behind the surface is mirrored back), so the run does not depend
+# on the re-sort interval (until 2026-12-23 a gas particle went through the floor at 0.77 ms
+# unless the cells were re-sorted every 25 steps).
+resolution: {dx: 1.225e-3/20, kernel: quintic, h_over_dx: 1.0}
 boundaries: {left: symmetry, right: free_slip, bottom: no_slip, top: free_slip}
 phases:
   liquid: {rho0: 1220, mu: 0.116, gamma: 7, c0: 20, background: 5000}

@@ -332,6 +332,7 @@ Diagnostics measure(const Solver& solver) {
   if (scene.phases[kLiquid].present) d.liquidArea = d.massLiquid / scene.phases[kLiquid].rho0;
   d.wallPenetrations = solver.wallPenetrations();
   d.wallPenetrationDepth = solver.maxWallPenetrationDepth();
+  d.wallReflections = solver.wallReflections();
   d.interfaceParticles = solver.interfaceParticles();
   if (scene.surfaceTension.on) {
     d.capillaryNumber = scene.phases[kLiquid].mu * d.maxSpeed / scene.surfaceTension.alpha;

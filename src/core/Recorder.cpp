@@ -106,6 +106,7 @@ void Recorder::writeRow(const Diagnostics& d) {
                          {"max_speed", d.maxSpeed},
                          {"wall_penetrations", double(d.wallPenetrations)},
                          {"wall_penetration_depth", d.wallPenetrationDepth},
+                         {"wall_reflections", double(d.wallReflections)},
                          {"detached_liquid", double(d.detachedLiquid)}};
   if (hasDrop_) {
     row.insert(row.end(), {{"liquid_com_x", d.liquidCentreOfMass.x()},
@@ -229,6 +230,7 @@ void Recorder::writeSummary(const Solver& solver, const std::string& status, con
   j << "    \"max_density_dev\": " << jsonNumber(d.maxDensityDev) << ",\n";
   j << "    \"max_speed\": " << jsonNumber(d.maxSpeed) << ",\n";
   j << "    \"wall_penetrations\": " << d.wallPenetrations << ",\n";
+  j << "    \"wall_reflections\": " << d.wallReflections << ",\n";
   j << "    \"detached_liquid\": " << d.detachedLiquid << "\n";
   j << "  }\n}\n";
   const std::string path = outDir_ + "/summary.json", tmp = path + ".tmp";

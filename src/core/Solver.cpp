@@ -400,9 +400,9 @@ Solver::Moved Solver::move(double kick, double drift) {
   const Scene& s = scene_;
   const double lo[2] = {s.xmin, s.ymin}, hi[2] = {s.xmax, s.ymax};
   const size_t nF = ps_.nFluid;
-  size_t bad = nF;
+  size_t bad = nF, reflected = 0;
   double vmax2 = 0.0;
-#pragma omp parallel for schedule(static) reduction(min : bad) reduction(max : vmax2)
+#pragma omp parallel for schedule(static) reduction(min : bad) reduction(max : vmax2) reduction(+ : reflected)
   for (size_t i = 0; i < nF; ++i) {
     Vec2& v = ps_.v[i];
     if (kick != 0.0) v += kick * ps_.a[i];
@@ -410,25 +410,45 @@ Solver::Moved Solver::move(double kick, double drift) {
     if (drift == 0.0) continue;
     Vec2& r = ps_.r[i];
     r += drift * v;
+    // A side that is not periodic mirrors a particle that crossed it. At a symmetry plane it is
+    // its own image, its normal velocity reversed; a wall is impermeable: the particle is put
+    // back in front of the surface with no normal velocity into it (the wall's own, zero). The
+    // wall's pressure (extrapolateWalls) is a smooth force, not a barrier: a gas particle at a
+    // density ratio of 1000, pressed by the liquid's impact pressure, can be driven between the
+    // wall's particles and through its layers.
     for (int axis = 0; axis < 2; ++axis) {
       double& x = r[axis];
       const double length = hi[axis] - lo[axis];
       if (x < lo[axis]) {
         if (s.boundary[2 * axis] == BoundaryType::Periodic) x += length;
-        else if (s.boundary[2 * axis] == BoundaryType::Symmetry) {
+        else {
+          const bool wall = s.boundary[2 * axis] != BoundaryType::Symmetry;
           x = 2 * lo[axis] - x;
-          v[axis] = -v[axis];
+          v[axis] = wall ? 0.0 : -v[axis];
+          reflected += wall;
         }
       } else if (x >= hi[axis]) {
         if (s.boundary[2 * axis + 1] == BoundaryType::Periodic) x -= length;
-        else if (s.boundary[2 * axis + 1] == BoundaryType::Symmetry) {
+        else {
+          const bool wall = s.boundary[2 * axis + 1] != BoundaryType::Symmetry;
           x = 2 * hi[axis] - x;
-          v[axis] = -v[axis];
+          v[axis] = wall ? 0.0 : -v[axis];
+          reflected += wall;
         }
       }
     }
+    // The same at a solid body's surface: mirrored across it, the velocity into it removed.
+    for (const Solid& solid : s.solids) {
+      if (!solid.surface.near(r, 0.0)) continue;
+      const SurfacePoint q = solid.surface.closest(r);
+      if (q.distance >= 0.0) continue;
+      r -= 2.0 * q.distance * q.normal;
+      v -= std::min(v.dot(q.normal), 0.0) * q.normal;
+      ++reflected;
+    }
     if (invalidReason(r, v)) bad = std::min(bad, i);
   }
+  wallReflections_ += reflected;
   return {bad, vmax2};
 }
 

@@ -23,7 +23,7 @@ HardRun run(const std::string& file, const Overrides& o = {}) {
   HardRun r;
   r.m = test::runCaseMetrics(scene, nullptr, &history);  // throws BlowUpError on NaN / escape
   for (const Diagnostics& d : history) {
-    r.maxPenetrations = std::max(r.maxPenetrations, d.wallPenetrations);
+    r.maxPenetrations = std::max(r.maxPenetrations, d.wallReflections);  // put back in front of a wall
     r.finite = r.finite && std::isfinite(d.kineticEnergyLiquid) && std::isfinite(d.maxSpeed);
   }
   std::cout << file << ": angle fit " << r.m.at("contact_angle_fit_deg") << " (exact "

@@ -110,6 +110,10 @@ public:
   // How far the deepest of them is past the surface, in dx (0 if none). The wall's first
   // particle layer sits 0.5 dx past it.
   double maxWallPenetrationDepth() const;
+  // Fluid particles a drift carried behind a wall surface and the integrator put back in
+  // front of it (move), counted since the solver was made or restored; a wall the flow does
+  // not press through keeps it at 0.
+  size_t wallReflections() const { return wallReflections_; }
   const StepTimings& timings() const { return timings_; }
   // Pair-list (and ghost-set) builds so far; the steps in between only refresh the list.
   long pairListBuilds() const { return pairListBuilds_; }
@@ -196,6 +200,7 @@ private:
   double eta_[kNumPhases] = {0, 0, 0};
   double time_ = 0.0;
   long steps_ = 0;
+  size_t wallReflections_ = 0;
   double dt_ = 0.0;
   double dtInitial_ = 0.0;  // the first step's (before any velocity field): step() stops below kDtCollapse of it
   DtLimit dtLimit_ = DtLimit::Fixed;
