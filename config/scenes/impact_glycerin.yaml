@@ -13,8 +13,8 @@
 name: impact_glycerin
 domain: {xmin: 0, xmax: 7.35e-3, ymin: 0, ymax: 4.9e-3}
 # Gas trapped under the advancing line is pressed onto the floor; walls are impermeable (a
-# particle a step would carry behind the surface is mirrored back), so the run does not depend
-# on the re-sort interval (until 2026-12-23 a gas particle went through the floor at 0.77 ms
+# particle that reaches the wall's first particle layer is mirrored back in front of it), so the
+# run does not depend on the re-sort interval (until 2026-12-23 a gas particle went through the floor at 0.77 ms
 # unless the cells were re-sorted every 25 steps).
 resolution: {dx: 1.225e-3/20, kernel: quintic, h_over_dx: 1.0}
 boundaries: {left: symmetry, right: free_slip, bottom: no_slip, top: free_slip}

@@ -410,38 +410,47 @@ Solver::Moved Solver::move(double kick, double drift) {
     if (drift == 0.0) continue;
     Vec2& r = ps_.r[i];
     r += drift * v;
-    // A side that is not periodic mirrors a particle that crossed it. At a symmetry plane it is
-    // its own image, its normal velocity reversed; a wall is impermeable: the particle is put
-    // back in front of the surface with no normal velocity into it (the wall's own, zero). The
-    // wall's pressure (extrapolateWalls) is a smooth force, not a barrier: a gas particle at a
-    // density ratio of 1000, pressed by the liquid's impact pressure, can be driven between the
-    // wall's particles and through its layers.
+    // A symmetry plane mirrors a particle that crossed it (its own image), its normal velocity
+    // reversed. A wall is impermeable: its pressure (extrapolateWalls) is a smooth force, not a
+    // barrier, and a particle that has reached the wall's first particle layer, half a dx
+    // behind the surface (a gas particle at a density ratio of 1000 pressed by the liquid's
+    // impact pressure can be driven there and on through the layers), is mirrored back in
+    // front of the surface, with no velocity into the wall. Nearer the surface the wall's
+    // pressure alone pushes it back.
+    const double deep = 0.5 * s.dx;
     for (int axis = 0; axis < 2; ++axis) {
       double& x = r[axis];
       const double length = hi[axis] - lo[axis];
+      const BoundaryType below = s.boundary[2 * axis], above = s.boundary[2 * axis + 1];
       if (x < lo[axis]) {
-        if (s.boundary[2 * axis] == BoundaryType::Periodic) x += length;
-        else {
-          const bool wall = s.boundary[2 * axis] != BoundaryType::Symmetry;
+        if (below == BoundaryType::Periodic) {
+          x += length;
+        } else if (below == BoundaryType::Symmetry) {
           x = 2 * lo[axis] - x;
-          v[axis] = wall ? 0.0 : -v[axis];
-          reflected += wall;
+          v[axis] = -v[axis];
+        } else if (x < lo[axis] - deep) {
+          x = 2 * lo[axis] - x;
+          v[axis] = std::max(v[axis], 0.0);
+          ++reflected;
         }
       } else if (x >= hi[axis]) {
-        if (s.boundary[2 * axis + 1] == BoundaryType::Periodic) x -= length;
-        else {
-          const bool wall = s.boundary[2 * axis + 1] != BoundaryType::Symmetry;
+        if (above == BoundaryType::Periodic) {
+          x -= length;
+        } else if (above == BoundaryType::Symmetry) {
           x = 2 * hi[axis] - x;
-          v[axis] = wall ? 0.0 : -v[axis];
-          reflected += wall;
+          v[axis] = -v[axis];
+        } else if (x > hi[axis] + deep) {
+          x = 2 * hi[axis] - x;
+          v[axis] = std::min(v[axis], 0.0);
+          ++reflected;
         }
       }
     }
-    // The same at a solid body's surface: mirrored across it, the velocity into it removed.
+    // The same at a solid body's surface.
     for (const Solid& solid : s.solids) {
       if (!solid.surface.near(r, 0.0)) continue;
       const SurfacePoint q = solid.surface.closest(r);
-      if (q.distance >= 0.0) continue;
+      if (q.distance >= -deep) continue;
       r -= 2.0 * q.distance * q.normal;
       v -= std::min(v.dot(q.normal), 0.0) * q.normal;
       ++reflected;

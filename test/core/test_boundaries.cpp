@@ -67,7 +67,8 @@ TEST(Boundaries, SymmetryPlaneEqualsFullMirroredDomain) {
 }
 
 TEST(Boundaries, BlowUpIsDetectedWithStepAndParticle) {
-  // Sound speed far too low for the impact speed: the wall cannot hold the drop.
+  // Sound speed far too low for the impact speed: the wall's pressure cannot hold the drop
+  // (the integrator mirrors what reaches its first layer back, and the run blows up).
   Scene scene = loadSceneText(dropInBox("0", "symmetry"),
                               {{"bodies.0.velocity", "[0, -400]"}, {"phases.liquid.c0", "0.01"},
                                {"phases.gas.c0", "0.01"}});
@@ -79,7 +80,7 @@ TEST(Boundaries, BlowUpIsDetectedWithStepAndParticle) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("blow-up at step"), std::string::npos) << msg;
     EXPECT_NE(msg.find("particle"), std::string::npos) << msg;
-    EXPECT_NE(msg.find("bottom"), std::string::npos) << msg;
+    EXPECT_NE(msg.find(" at ("), std::string::npos) << msg;  // where it was
   }
 }
 

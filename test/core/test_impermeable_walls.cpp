@@ -1,6 +1,7 @@
-// A wall is impermeable: a fluid particle that one drift would carry behind a wall surface - a
-// domain side or a solid body's - is mirrored back in front of it and loses its velocity into
-// the wall (Solver::move), and it is counted (Solver::wallReflections).
+// A wall is impermeable: a fluid particle that a drift carries to the wall's first particle
+// layer, half a dx behind the surface of a domain side or a solid body, is mirrored back in
+// front of it and loses its velocity into the wall (Solver::move); it is counted
+// (Solver::wallReflections).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -40,13 +41,14 @@ size_t fire(Solver& s, const Vec2& at, const Vec2& dir, double speed) {
 }
 
 // Steps until the integrator has put a particle back in front of a wall (or 50 steps),
-// asserting after each step that no fluid particle lies behind one; returns the steps taken.
+// asserting after each step that no fluid particle lies half a dx or more behind one (without
+// the mirror the fired particle goes on into the wall); returns the steps taken.
 int runToWall(Solver& s) {
   int n = 0;
   while (n < 50 && s.wallReflections() == 0) {
     s.step();
     ++n;
-    EXPECT_EQ(measure(s).wallPenetrations, 0u) << "step " << n;
+    EXPECT_LT(measure(s).wallPenetrationDepth, 0.5) << "step " << n;
   }
   return n;
 }
@@ -55,15 +57,15 @@ int runToWall(Solver& s) {
 
 TEST(ImpermeableWalls, AParticleFiredAtTheFloorIsMirroredBack) {
   // A first-layer particle (0.5 dx above the floor) fired down at 30 c0: the acoustic step
-  // (0.25 h / (c0 + |v|)) carries it about dx / 4 a step, past the surface within 3 steps,
-  // where without the mirror it would go on into the wall. Mirrored once, it has lost its
+  // (0.25 h / (c0 + |v|)) carries it about dx / 4 a step, to the first wall layer within 6
+  // steps, where without the mirror it would go on into the wall. Mirrored once, it has lost its
   // normal velocity: what is left is the second half-kick of the wall's pressure, far below its
   // speed (an elastic bounce would leave at about the speed itself).
   Solver s(loadSceneText(kBox));
   const double speed = 300.0;
   const size_t k = fire(s, Vec2(0.1, 0.0), Vec2(0, -1), speed);
   EXPECT_NEAR(s.particles().r[k].y(), 0.5 * s.scene().dx, 1e-12);
-  EXPECT_LE(runToWall(s), 4);
+  EXPECT_LE(runToWall(s), 6);
   EXPECT_EQ(s.wallReflections(), 1u);
   EXPECT_LT(std::abs(s.particles().v[k].y()), 0.05 * speed);
   EXPECT_GT(s.particles().r[k].y(), 0.0);
@@ -71,7 +73,7 @@ TEST(ImpermeableWalls, AParticleFiredAtTheFloorIsMirroredBack) {
 
 TEST(ImpermeableWalls, AParticleFiredAtASolidIsMirroredBack) {
   // The same at the disc (radius 0.06 about (0.25, 0.25)): a particle just above its top,
-  // fired down through the surface, comes back out above it, moving up.
+  // fired down through the surface, comes back out above it.
   Solver s(loadSceneText(kBox));
   const Vec2 centre(0.25, 0.25);
   const double speed = 300.0;

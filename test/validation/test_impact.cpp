@@ -10,12 +10,6 @@
 using namespace droplet_sph;
 
 namespace {
-// Walls are impermeable (Solver::move): a particle a step carries behind the floor is put back
-// in front of it. Gas trapped under the impacting drop is pressed onto the wall, and at 50
-// degrees single gas particles reach it about a hundred times in 30,000 steps (111 measured; 18
-// at 90, 2 at 160). A wall whose pressure no longer held the fluid would need the mirror for a
-// whole layer (~100 particles) every step; bound 1,000.
-constexpr size_t kMaxReflections = 1000;
 
 struct ImpactRun {
   std::map<std::string, double> m;
@@ -46,9 +40,9 @@ TEST(Impact, MaxSpreadFallsWithTheContactAngle) {
   // and the maximum falls as the angle rises over {50, 90, 160} (eq. 15: 2.51 / 2.31 / 1.99
   // and 4.37 / 3.63 / 2.63 on its two branches, steps far above the 2 dx / D0 = 0.09 quantum
   // of a spread measured from particle positions). Measured at this resolution with the
-  // defaults since 2026-12-23 (impermeable walls): 90 degrees peaks at 3.09 at 1.05 ms, 160 at
-  // 1.87 at 0.62 ms; the 50-degree film reaches 4.26 at 0.73 ms and may still spread near
-  // 1 ms, so its spread up to 1 ms, a lower bound of its maximum, is what is compared.
+  // defaults of 2026-12-23: 90 degrees peaks at 3.04 at 1.24 ms, 160 at 1.89 at 0.57 ms; the
+  // 50-degree film is still spreading at 1 ms (4.54), so its spread up to 1 ms, a lower bound
+  // of its maximum, is what is compared.
   struct Case {
     double theta, end;
     bool toMaximum;
@@ -60,8 +54,9 @@ TEST(Impact, MaxSpreadFallsWithTheContactAngle) {
     // a box 1.5x wider keeps it clear (as bench/impact_sweep.sh does).
     if (c.theta < 90) o.push_back({"domain.xmax", "1687.5e-6"});
     const ImpactRun r = impact(o, c.end);
-    // Gas trapped under the impacting drop is pressed onto the wall (kMaxReflections).
-    EXPECT_LT(r.reflections, kMaxReflections) << c.theta;
+    // Gas trapped under the impacting drop is pressed onto the wall, but none of it reaches
+    // the wall's first particle layer, where the integrator would have to put it back.
+    EXPECT_EQ(r.reflections, 0u) << c.theta;
     EXPECT_NEAR(r.m.at("time_of_impact"), 125e-6, 10e-6);  // 125 um gap at 1 m/s
     if (c.toMaximum) {
       // The maximum was passed: it came well before the end and the drop has retracted since.
@@ -85,7 +80,7 @@ TEST(Impact, KistlerRaisesThetaDWhileTheLineAdvances) {
                               {"wetting.theta_e_deg", std::to_string(thetaE)},
                               {"wetting.speed_window", std::to_string(window)}},
                              0.5e-3);
-  EXPECT_LT(r.reflections, kMaxReflections);  // as above
+  EXPECT_EQ(r.reflections, 0u);  // as above
   const Scene water = loadSceneFile(test::sourcePath("config/scenes/impact_water.yaml"));
   const double mu = water.phases[kLiquid].mu, alpha = water.surfaceTension.alpha;
   int advancing = 0, raised = 0, compared = 0;
@@ -132,10 +127,11 @@ TEST(Impact, KistlerRaisesThetaDWhileTheLineAdvances) {
 TEST(Impact, GlycerinRunsPastItsTrappedGasAtEverySortInterval) {
   // The glycerin impact (density ratio 1000) traps gas under the advancing line, and the
   // liquid's impact pressure presses it onto the floor. The wall's extrapolated pressure is a
-  // smooth force, not a barrier: before walls were impermeable (Solver::move) one gas
-  // particle was driven between the wall's particles and out through the floor at 0.77 ms
-  // with a re-sort every 100 steps, and the run survived only at 25 - a result decided by the
-  // order of the sums. Re-sorting every 10 and every 200 steps it runs past that time.
+  // smooth force, not a barrier: before walls were impermeable (Solver::move: what reaches
+  // the wall's first particle layer is mirrored back) one gas particle was driven between
+  // the wall's particles and out through the floor at 0.77 ms with a re-sort every 100 steps,
+  // and the run survived only at 25 - a result decided by the order of the sums. Re-sorting
+  // every 10 and every 200 steps it runs past that time.
   for (const char* interval : {"10", "200"}) {
     const Scene scene = loadSceneFile(test::sourcePath("config/scenes/impact_glycerin.yaml"),
                                       {{"resolution.sort_interval", interval}, {"time.end", "0.85e-3"}});

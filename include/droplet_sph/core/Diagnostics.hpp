@@ -31,7 +31,7 @@ struct Diagnostics {
   double maxSpeedLiquid = 0.0;
   size_t wallPenetrations = 0;
   double wallPenetrationDepth = 0.0;  // the deepest of them past the wall surface, in dx
-  size_t wallReflections = 0;        // Solver::wallReflections: put back in front of a wall so far
+  size_t wallReflections = 0;        // Solver::wallReflections: mirrored back from a wall's first layer so far
   size_t detachedLiquid = 0;         // liquid particles with no liquid neighbour within 2 dx
 
   // The drop (the scene's first liquid circle; NaN where the scene has none).

@@ -110,9 +110,9 @@ public:
   // How far the deepest of them is past the surface, in dx (0 if none). The wall's first
   // particle layer sits 0.5 dx past it.
   double maxWallPenetrationDepth() const;
-  // Fluid particles a drift carried behind a wall surface and the integrator put back in
-  // front of it (move), counted since the solver was made or restored; a wall the flow does
-  // not press through keeps it at 0.
+  // Fluid particles a drift carried to a wall's first particle layer (half a dx behind its
+  // surface) that the integrator put back in front of it (move), counted since the solver was
+  // made or restored; a wall the flow does not press into keeps it at 0.
   size_t wallReflections() const { return wallReflections_; }
   const StepTimings& timings() const { return timings_; }
   // Pair-list (and ghost-set) builds so far; the steps in between only refresh the list.
