@@ -14,7 +14,7 @@ namespace {
 
 struct WetRun {
   std::map<std::string, double> m;
-  size_t penetrations = 0;
+  size_t reflections = 0;  // fluid particles mirrored back from a wall (Solver::wallReflections)
 };
 
 WetRun run(const std::string& file, Overrides o) {
@@ -23,7 +23,7 @@ WetRun run(const std::string& file, Overrides o) {
   Solver* s = nullptr;
   WetRun r;
   r.m = test::runCaseMetrics(scene, &s);
-  r.penetrations = measure(*s).wallReflections;
+  r.reflections = measure(*s).wallReflections;
   std::cout << file;
   for (const auto& [k, v] : o) std::cout << " " << k << "=" << v;
   std::cout << ": angle fit " << r.m.at("contact_angle_fit_deg") << " local " << r.m.at("contact_angle_local_deg")
@@ -36,7 +36,7 @@ WetRun run(const std::string& file, Overrides o) {
 }
 
 void expectClean(const WetRun& r) {
-  EXPECT_EQ(r.penetrations, 0u);  // no particle was driven behind a wall (and put back)
+  EXPECT_EQ(r.reflections, 0u);  // no particle was driven into a wall (and mirrored back)
 }
 
 TEST(Wetting, CorrectedRelax60ReachesTheExactCap) {
