@@ -25,8 +25,9 @@ AngleRun run(const std::string& file, const Overrides& o) {
   AngleRun r;
   r.m = test::runCaseMetrics(scene, nullptr, &r.history);  // throws BlowUpError on NaN / escape
   r.area = 2.0 * r.history.front().liquidArea;
+  EXPECT_EQ(r.history.back().wallReflections, 0u);  // none mirrored back from the wall (a running count)
   for (const Diagnostics& d : r.history) {
-    EXPECT_EQ(d.wallReflections, 0u) << d.time;  // no particle was driven behind the wall
+    EXPECT_EQ(d.wallPenetrations, 0u) << d.time;
     EXPECT_TRUE(std::isfinite(d.kineticEnergyLiquid)) << d.time;
   }
   std::cout << file << ": angle fit " << r.m.at("contact_angle_fit_deg") << ", D/D0 " << r.m.at("spread_factor") << "\n";

@@ -13,7 +13,8 @@ namespace {
 
 struct HardRun {
   std::map<std::string, double> m;
-  size_t reflections = 0;
+  size_t maxPenetrations = 0;  // fluid particles past a wall surface, the most at any output time
+  size_t reflections = 0;      // mirrored back from a wall's first particle layer over the run
   bool finite = true;
 };
 
@@ -22,8 +23,9 @@ HardRun run(const std::string& file, const Overrides& o = {}) {
   std::vector<Diagnostics> history;
   HardRun r;
   r.m = test::runCaseMetrics(scene, nullptr, &history);  // throws BlowUpError on NaN / escape
+  r.reflections = history.back().wallReflections;  // a running count
   for (const Diagnostics& d : history) {
-    r.reflections = d.wallReflections;  // mirrored back from a wall so far (cumulative)
+    r.maxPenetrations = std::max(r.maxPenetrations, d.wallPenetrations);
     r.finite = r.finite && std::isfinite(d.kineticEnergyLiquid) && std::isfinite(d.maxSpeed);
   }
   std::cout << file << ": angle fit " << r.m.at("contact_angle_fit_deg") << " (exact "
@@ -83,6 +85,7 @@ TEST(HardCases, Coarse25Relax60) {
   const HardRun r = run("coarse25.yaml");
   EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 60.0, 3.0);
   EXPECT_NEAR(r.m.at("spread_factor") / r.m.at("spread_factor_exact"), 1.0, 0.04);
+  EXPECT_EQ(r.maxPenetrations, 0u);
   EXPECT_EQ(r.reflections, 0u);
   EXPECT_TRUE(r.finite);
 }
@@ -97,6 +100,7 @@ TEST(HardCases, Corner60ReachesTheCornerCap) {
   EXPECT_NEAR(r.m.at("spread_factor_exact"), 0.2889 / 0.5, 0.01);  // the lattice area is ~1% off
   EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 60.0, 5.0);
   EXPECT_NEAR(r.m.at("spread_factor") / r.m.at("spread_factor_exact"), 1.0, 0.06);
+  EXPECT_EQ(r.maxPenetrations, 0u);
   EXPECT_EQ(r.reflections, 0u);
   EXPECT_TRUE(r.finite);
 }
@@ -114,6 +118,7 @@ TEST(HardCases, BandScalingHolds30DegreesThatEq12AloneCannot) {
                                          {"wetting.closure", "eq12"}, {"wetting.band_scaling", "true"}});
   EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 30.0, 4.5);
   EXPECT_NEAR(r.m.at("spread_factor") / r.m.at("spread_factor_exact"), 1.0, 0.08);
+  EXPECT_EQ(r.maxPenetrations, 0u);
   EXPECT_EQ(r.reflections, 0u);
   EXPECT_TRUE(r.finite);
 }

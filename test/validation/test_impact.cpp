@@ -24,7 +24,7 @@ ImpactRun impact(Overrides o, double end) {
   ImpactRun r;
   Solver* s = nullptr;
   r.m = test::runCaseMetrics(scene, &s, &r.history);  // a blow-up throws and fails the test
-  r.reflections = measure(*s).wallReflections;
+  r.reflections = s->wallReflections();
   std::cout << "impact";
   for (const auto& [k, v] : o) std::cout << " " << k << "=" << v;
   std::cout << ": " << r.reflections << " put back in front of the wall, max D/D0 " << r.m.at("max_spread_factor") << " at t = " << r.m.at("time_of_max_spread")

@@ -22,7 +22,8 @@ PlateRun run(const std::string& file, const Overrides& o) {
   PlateRun r;
   r.m = test::runCaseMetrics(scene, nullptr, &history);  // throws BlowUpError on NaN / escape
   r.area = history.front().liquidArea;
-  for (const Diagnostics& d : history) EXPECT_EQ(d.wallReflections, 0u) << file << " at t = " << d.time;
+  for (const Diagnostics& d : history) EXPECT_EQ(d.wallPenetrations, 0u) << file << " at t = " << d.time;
+  EXPECT_EQ(history.back().wallReflections, 0u) << file;  // none mirrored back (a running count)
   EXPECT_EQ(history.back().contactLines, 2) << file;  // still one drop on the wall
   std::cout << file << ": angle fit " << r.m.at("contact_angle_fit_deg") << ", base " << r.m.at("contact_angle_base_deg")
             << ", D/D0 " << r.m.at("spread_factor") << " (exact " << r.m.at("spread_factor_exact") << ")\n";

@@ -14,7 +14,8 @@ namespace {
 
 struct WetRun {
   std::map<std::string, double> m;
-  size_t reflections = 0;  // fluid particles mirrored back from a wall (Solver::wallReflections)
+  size_t penetrations = 0;  // fluid particles past a wall surface at the end
+  size_t reflections = 0;   // fluid particles mirrored back from a wall over the run
 };
 
 WetRun run(const std::string& file, Overrides o) {
@@ -23,7 +24,8 @@ WetRun run(const std::string& file, Overrides o) {
   Solver* s = nullptr;
   WetRun r;
   r.m = test::runCaseMetrics(scene, &s);
-  r.reflections = measure(*s).wallReflections;
+  r.penetrations = measure(*s).wallPenetrations;
+  r.reflections = s->wallReflections();
   std::cout << file;
   for (const auto& [k, v] : o) std::cout << " " << k << "=" << v;
   std::cout << ": angle fit " << r.m.at("contact_angle_fit_deg") << " local " << r.m.at("contact_angle_local_deg")
@@ -36,7 +38,8 @@ WetRun run(const std::string& file, Overrides o) {
 }
 
 void expectClean(const WetRun& r) {
-  EXPECT_EQ(r.reflections, 0u);  // no particle was driven into a wall (and mirrored back)
+  EXPECT_EQ(r.penetrations, 0u);  // no particle enters a wall
+  EXPECT_EQ(r.reflections, 0u);   // and none had to be mirrored back from one
 }
 
 TEST(Wetting, CorrectedRelax60ReachesTheExactCap) {
