@@ -334,13 +334,9 @@ double meanFrom(const std::vector<Diagnostics>& h, double from, Get get) {
   return n ? sum / n : std::numeric_limits<double>::quiet_NaN();
 }
 
-// Wetting metrics of a drop on a wall, averaged from time `from` on (the end window), against
-// the exact cap of the same (mirrored) area at the target angle.
-void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history, double from,
-                    std::vector<std::pair<std::string, double>>& m) {
-  const double theta = targetContactAngle(scene);
-  const Body& drop = *scene.drop();
-  // The liquid in the domain is a half (quarter) drop when symmetry planes cut the body.
+// The liquid in the domain is a half (quarter) drop when symmetry planes cut the body: the
+// factor that gives the whole drop's area.
+double mirrorFactor(const Scene& scene, const Body& drop) {
   double mirror = 1.0;
   for (int side = 0; side < 4; ++side) {
     if (scene.boundary[side] != BoundaryType::Symmetry) continue;
@@ -348,7 +344,16 @@ void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history,
     const double c = side == kLeft || side == kRight ? drop.center.x() : drop.center.y();
     if (std::abs(c - plane) < drop.radius) mirror *= 2.0;
   }
-  const double area = mirror * history.front().liquidArea;
+  return mirror;
+}
+
+// Wetting metrics of a drop on a wall, averaged from time `from` on (the end window), against
+// the exact cap of the same (mirrored) area at the target angle.
+void wettingMetrics(const Scene& scene, const std::vector<Diagnostics>& history, double from,
+                    std::vector<std::pair<std::string, double>>& m) {
+  const double theta = targetContactAngle(scene);
+  const Body& drop = *scene.drop();
+  const double area = mirrorFactor(scene, drop) * history.front().liquidArea;
   // A drop centred on the meeting point of two walls sits in their corner.
   bool corner = false;
   for (int sx : {kLeft, kRight})
@@ -497,6 +502,12 @@ std::vector<std::pair<std::string, double>> caseMetrics(const Scene& scene,
   if (count > 0 && !scene.velocityField.on) {
     m.push_back({"pressure_jump", jump / count});
     m.push_back({"pressure_jump_exact", alpha / R});
+    // The same law for the radius of the liquid's lattice area (sum m / rho0: what the lattice
+    // fills of the circle R) and of its area as compressed over the window (sum m / rho).
+    const double mirror = mirrorFactor(scene, *drop);
+    const double areaNow = meanFrom(history, tFrom, [](const Diagnostics& d) { return d.liquidAreaNow; });
+    m.push_back({"pressure_jump_exact_lattice", alpha / std::sqrt(mirror * history.front().liquidArea / kPi)});
+    m.push_back({"pressure_jump_exact_area", alpha / std::sqrt(mirror * areaNow / kPi)});
     m.push_back({"spurious_capillary_number", ca / count});
     m.push_back({"spurious_capillary_number_liquid", caLiquid / count});
     m.push_back({"interface_particles", interface / count});

@@ -310,6 +310,7 @@ Diagnostics measure(const Solver& solver) {
     const bool liquid = ps.phase[i] == kLiquid;
     (liquid ? d.kineticEnergyLiquid : d.kineticEnergyGas) += ke;
     (liquid ? d.massLiquid : d.massGas) += ps.m[i];
+    if (liquid) d.liquidAreaNow += ps.m[i] / ps.rho[i];
     d.momentum += ps.m[i] * ps.v[i];
     d.maxDensityDev =
         std::max(d.maxDensityDev, std::abs(ps.rho[i] / scene.phases[ps.phase[i]].rho0 - 1.0));

@@ -113,7 +113,8 @@ void Recorder::writeRow(const Diagnostics& d) {
                            {"liquid_com_y", d.liquidCentreOfMass.y()},
                            {"semi_axis_x", d.semiAxisX},
                            {"deformation", d.deformation},
-                           {"pressure_jump", d.pressureJump}});
+                           {"pressure_jump", d.pressureJump},
+                           {"liquid_area", d.liquidAreaNow}});
   }
   if (contactDiagnostics_) {
     if (std::isnan(impactTime_) && std::isfinite(d.spreadFactor)) impactTime_ = d.time;

@@ -322,3 +322,24 @@ TEST(Analysis, RestWatchWaitsForACreepingBaseToStop) {
 }
 
 }  // namespace
+
+TEST(Analysis, TheStaticDropsJumpHasThreeReferenceRadii) {
+  // The static drop's exact jump alpha / R for R = the body's radius, the radius of the
+  // liquid's lattice area (sum m / rho0, the first row's) and of its compressed area (sum m / rho,
+  // the end window's mean: the last 20% of a run without time.rest). A drop of 0.19 (lattice)
+  // compressed to 0.188 and 0.186 over the window [0.8, 1]: exact to round-off.
+  const Scene s = loadSceneFile(test::sourcePath("config/scenes/laplace.yaml"));
+  std::vector<Diagnostics> h(11);
+  for (int k = 0; k <= 10; ++k) {
+    h[k].time = 0.1 * k;
+    h[k].liquidArea = 0.19;
+    h[k].liquidAreaNow = k < 8 ? 0.19 : (k % 2 ? 0.188 : 0.186);  // rows 8, 9, 10 in the window
+    h[k].pressureJump = 4.0;
+  }
+  std::map<std::string, double> m;
+  for (const auto& [k, v] : caseMetrics(s, h)) m[k] = v;
+  const double alpha = s.surfaceTension.alpha, pi = std::acos(-1.0);
+  EXPECT_NEAR(m.at("pressure_jump_exact"), alpha / 0.25, 1e-12);
+  EXPECT_NEAR(m.at("pressure_jump_exact_lattice"), alpha / std::sqrt(0.19 / pi), 1e-12);
+  EXPECT_NEAR(m.at("pressure_jump_exact_area"), alpha / std::sqrt((0.186 + 0.188 + 0.186) / 3 / pi), 1e-12);
+}

@@ -25,6 +25,7 @@ struct Diagnostics {
   double kineticEnergyGas = 0.0;
   double massLiquid = 0.0, massGas = 0.0;
   double liquidArea = 0.0;           // sum m / rho0 over the liquid (its volume per unit depth)
+  double liquidAreaNow = 0.0;        // sum m / rho over the liquid: its area as compressed now
   Vec2 momentum = Vec2::Zero();      // total over fluid particles
   double maxDensityDev = 0.0;        // max |rho/rho0 - 1| over fluid particles
   double maxSpeed = 0.0;
