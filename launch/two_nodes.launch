@@ -4,7 +4,7 @@
        dynamic_reconfigure server and output folder.
        roslaunch droplet_sph two_nodes.launch [scene_a:=PATH] [scene_b:=PATH]
        To run one of them on another host, declare it in a <machine> element and name it in
-       the include's node (see README, "Many nodes"). -->
+       the include's node (see docs/ros_api.md, "Many nodes"). -->
   <arg name="scene_a" default="$(find droplet_sph)/config/scenes/default.yaml"/>
   <arg name="scene_b" default="$(find droplet_sph)/config/scenes/cap_hysteresis.yaml"/>
   <arg name="output_dir_a" default=""/>

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Takes the README's rviz screenshot (issue 6; not part of CI): the node on the default
+# Takes the README's rviz screenshot (doc/rviz.png; not part of CI): the node on the default
 # scene with rviz and config/droplet_sph.rviz under a virtual X server (xvfb-run), then a
 # capture of the screen after WAIT seconds.  Needs xvfb, imagemagick and rviz:
 #   apt-get install xvfb imagemagick rviz

@@ -51,7 +51,7 @@ struct SolverState {
   WettingState wetting;
 };
 
-// gas: none - the free-surface liquid (README "Free-surface liquid"; bench/RESULTS.md). What
+// gas: none - the free-surface liquid (docs/validation.md "Free-surface liquid"; bench/RESULTS.md). What
 // changes against two phases, each in one place:
 //  - the number density by the continuity equation with delta-SPH's diffusion
 //    (advanceNumberDensity); the summation only measures how full each support is (fill);
