@@ -19,14 +19,14 @@ def slope(xs, ys):
 
 def order_text(tail, note):
     """The observed order over `tail` (the resolutions after the first), or why none is read."""
-    if note:
-        return "no order (%s)" % note
     if len(tail) < 2:
         return "no order (one point)"
     if len({e > 0 for _, e in tail}) > 1:
         return "no order (a sign change)"
     k = slope([x for x, _ in tail], [e for _, e in tail])
-    return "order %.2f" % k if k > 0 else "no order: it grows (slope %.2f)" % k
+    if k <= 0:
+        return "no order: it grows (slope %.2f)" % k
+    return "no order claimed (%s; slope %.2f)" % (note, k) if note else "order %.2f" % k
 
 
 def load(path):
