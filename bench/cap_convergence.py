@@ -21,6 +21,8 @@ import matplotlib
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt
 
+from observed_order import slope
+
 out, ns = sys.argv[1], [int(n) for n in sys.argv[2:]]
 
 
@@ -69,16 +71,6 @@ def diff(v, ref):  # None where the run has no value (a fitted circle that misse
 
 def cell(v):
     return "-" if v is None else "%+.3f" % v
-
-
-def slope(xs, ys):
-    pts = [(math.log(x), math.log(abs(y))) for x, y in zip(xs, ys) if y is not None and y != 0 and math.isfinite(y)]
-    if len(pts) < 2:
-        return float("nan")
-    mx = sum(p[0] for p in pts) / len(pts)
-    my = sum(p[1] for p in pts) / len(pts)
-    sxx = sum((p[0] - mx) ** 2 for p in pts)
-    return sum((p[0] - mx) * (p[1] - my) for p in pts) / sxx if sxx > 0 else float("nan")
 
 
 rows = []

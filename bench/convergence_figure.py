@@ -5,16 +5,10 @@ legend, and a marker where the error changes sign (no order is claimed across on
     /usr/bin/python3 bench/convergence_figure.py [CSV] [PNG]   (default: doc/convergence.png)
 """
 import csv
-import math
 import sys
 from collections import OrderedDict
 
-
-def slope(xs, ys):
-    lx = [math.log(x) for x in xs]
-    ly = [math.log(abs(y)) for y in ys]
-    mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
-    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
+from observed_order import slope
 
 
 def order_text(tail, note):

@@ -5,19 +5,13 @@ on log dx over the resolutions after the first) and whether the error falls at e
     /usr/bin/python3 bench/laplace_convergence.py OUT N ...
 """
 import json
-import math
 import os
 import sys
 
+from observed_order import slope
+
 REFS = [("pressure_jump_exact", "R of the body"), ("pressure_jump_exact_lattice", "R of the lattice area"),
         ("pressure_jump_exact_area", "R of the compressed area")]
-
-
-def slope(xs, ys):
-    lx = [math.log(x) for x in xs]
-    ly = [math.log(abs(y)) for y in ys]
-    mx, my = sum(lx) / len(lx), sum(ly) / len(ly)
-    return sum((a - mx) * (b - my) for a, b in zip(lx, ly)) / sum((a - mx) ** 2 for a in lx)
 
 
 def main(out, ns):

@@ -321,8 +321,6 @@ TEST(Analysis, RestWatchWaitsForACreepingBaseToStop) {
   EXPECT_FALSE(none.atRest());
 }
 
-}  // namespace
-
 TEST(Analysis, TheStaticDropsJumpHasThreeReferenceRadii) {
   // The static drop's exact jump alpha / R for R = the body's radius, the radius of the
   // liquid's lattice area (sum m / rho0, the first row's) and of its compressed area (sum m / rho,
@@ -343,3 +341,5 @@ TEST(Analysis, TheStaticDropsJumpHasThreeReferenceRadii) {
   EXPECT_NEAR(m.at("pressure_jump_exact_lattice"), alpha / std::sqrt(0.19 / pi), 1e-12);
   EXPECT_NEAR(m.at("pressure_jump_exact_area"), alpha / std::sqrt((0.186 + 0.188 + 0.186) / 3 / pi), 1e-12);
 }
+
+}  // namespace
