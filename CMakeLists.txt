@@ -42,7 +42,8 @@ find_package(OpenMP REQUIRED)
 
 if(DROPLET_SPH_WITH_ROS)
   find_package(catkin QUIET COMPONENTS roscpp std_msgs sensor_msgs message_generation rostest rosbag
-                                     dynamic_reconfigure visualization_msgs tf2_ros)
+                                     dynamic_reconfigure visualization_msgs tf2_ros std_srvs rosgraph_msgs
+                                     diagnostic_msgs)
   if(NOT catkin_FOUND)
     message(WARNING "catkin/roscpp not found: building the ROS-free core only")
     set(DROPLET_SPH_WITH_ROS OFF)
@@ -58,7 +59,8 @@ if(DROPLET_SPH_WITH_ROS)
   catkin_package(
     INCLUDE_DIRS include
     LIBRARIES droplet_sph_core
-    CATKIN_DEPENDS roscpp std_msgs sensor_msgs message_runtime dynamic_reconfigure visualization_msgs tf2_ros)
+    CATKIN_DEPENDS roscpp std_msgs sensor_msgs message_runtime dynamic_reconfigure visualization_msgs tf2_ros
+                   std_srvs rosgraph_msgs diagnostic_msgs)
 endif()
 
 # Executables land in the devel space's lib/droplet_sph in both modes (where catkin, rosrun
@@ -140,7 +142,13 @@ if(DROPLET_SPH_BUILD_TESTS)
     target_link_libraries(ros_two_nodes_test ${catkin_LIBRARIES} GTest::gtest)
     add_dependencies(ros_two_nodes_test droplet_sph_node droplet_sph_generate_messages_cpp)
     target_include_directories(ros_two_nodes_test PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
-    add_custom_target(ros_tests_all ALL DEPENDS ros_node_test ros_two_nodes_test)
+    # The node as a simulator: /clock and sim time, std_srvs and the state table, /diagnostics.
+    add_rostest_gtest(ros_conventions_test test/ros/conventions.test test/ros/test_conventions.cpp)
+    target_link_libraries(ros_conventions_test ${catkin_LIBRARIES} GTest::gtest)
+    add_dependencies(ros_conventions_test droplet_sph_node droplet_sph_generate_messages_cpp droplet_sph_gencfg)
+    target_include_directories(ros_conventions_test PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
+    target_compile_definitions(ros_conventions_test PRIVATE DROPLET_SPH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+    add_custom_target(ros_tests_all ALL DEPENDS ros_node_test ros_two_nodes_test ros_conventions_test)
     # The node from the shell (issue 15): rosrun from the devel space, rostopic, plot_bag,
     # rosbag reindex, ~load_checkpoint, a master restart; rosrun and roslaunch from the
     # install space.

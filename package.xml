@@ -16,6 +16,9 @@
   <depend>dynamic_reconfigure</depend>
   <depend>visualization_msgs</depend>
   <depend>tf2_ros</depend>
+  <depend>std_srvs</depend>
+  <depend>rosgraph_msgs</depend>
+  <depend>diagnostic_msgs</depend>
   <depend>eigen</depend>
   <depend>hdf5</depend>
   <depend>yaml-cpp</depend>

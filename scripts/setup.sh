@@ -11,6 +11,8 @@ PACKAGES=(
   rosbash python3-sensor-msgs  # rostopic echo / hz of the PointCloud2 topic
   libdynamic-reconfigure-config-init-mutex-dev python3-dynamic-reconfigure  # live tuning (cfg/)
   libvisualization-msgs-dev python3-visualization-msgs libtf2-ros-dev  # rviz markers, static TF
+  python3-tf2-msgs  # rostopic echo /tf_static (a replayed bag)
+  libdiagnostic-msgs-dev python3-diagnostic-msgs libros-rosgraph-msgs-dev python3-rosgraph-msgs python3-std-srvs
   # tools, plots
   hdf5-tools python3-h5py python3-matplotlib python3-numpy
 )

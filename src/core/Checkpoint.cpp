@@ -58,6 +58,10 @@ void writeCheckpoint(const Solver& solver, const std::string& path) {
 }
 
 Checkpoint readCheckpoint(const std::string& path) {
+  // A run.h5 or a snapshot (frames, no /format) is the most likely wrong file: say so.
+  if (!h5HasRootLink(path, "format") && h5HasRootLink(path, "frames"))
+    throw H5Error(path + " is a snapshot or run record (frames), not a checkpoint: checkpoints are written by "
+                  "droplet_sph_run --checkpoint-every, the node's ~checkpoint_every or ~write_checkpoint");
   const std::vector<int32_t> format = h5ReadInts(path, "/format");
   if (format.size() != 1 || format[0] != kFormat)
     throw H5Error("checkpoint " + path + ": unknown format (expected " + std::to_string(kFormat) + ")");

@@ -371,6 +371,11 @@ std::vector<double> h5ReadDoubles(const std::string& file, const std::string& da
   return readArray<double>("h5ReadDoubles", file, dataset, H5T_NATIVE_DOUBLE, H5T_FLOAT);
 }
 
+bool h5HasRootLink(const std::string& file, const std::string& name) {
+  Handle f = openReadOnly("h5HasRootLink", file);
+  return H5Lexists(f.get(), name.c_str(), H5P_DEFAULT) > 0;
+}
+
 std::vector<int32_t> h5ReadInts(const std::string& file, const std::string& dataset) {
   return readArray<int32_t>("h5ReadInts", file, dataset, H5T_NATIVE_INT32, H5T_INTEGER);
 }

@@ -4,10 +4,16 @@
 #include "droplet_sph/core/Checkpoint.hpp"
 #include "droplet_sph/core/Wetting.hpp"
 
+#include <diagnostic_msgs/DiagnosticArray.h>
+#include <omp.h>
+#include <rosgraph_msgs/Clock.h>
+
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <future>
+#include <sstream>
+#include <type_traits>
 
 #include "droplet_sph/ContactAngle.h"
 #include "droplet_sph/SolverStatus.h"
@@ -29,6 +35,63 @@ double totalMass(const Solver& s) {
   const Diagnostics d = measure(s);
   return d.massLiquid + d.massGas;
 }
+
+// The node's name for log lines ("/ns/droplet_sph").
+const char* me() { return ros::this_node::getName().c_str(); }
+
+// A private parameter as a T, or `fallback` when it is unset; a value of another type is a
+// one-line error naming the key, the value and the type wanted (an int is taken as a double).
+template <class T>
+T typedParam(const ros::NodeHandle& pnh, const std::string& key, const T& fallback) {
+  using X = XmlRpc::XmlRpcValue;
+  X v;
+  if (!pnh.getParam(key, v)) return fallback;
+  const X::Type type = v.getType();
+  if constexpr (std::is_same_v<T, bool>) {
+    if (type == X::TypeBoolean) return static_cast<bool>(v);
+  } else if constexpr (std::is_same_v<T, int>) {
+    if (type == X::TypeInt) return static_cast<int>(v);
+  } else if constexpr (std::is_same_v<T, double>) {
+    if (type == X::TypeDouble) return static_cast<double>(v);
+    if (type == X::TypeInt) return static_cast<int>(v);
+  } else {
+    static_assert(std::is_same_v<T, std::string>);
+    if (type == X::TypeString) return static_cast<std::string>(v);
+  }
+  std::ostringstream shown;
+  if (type == X::TypeString) shown << "'" << static_cast<std::string>(v) << "'";
+  else v.write(shown);
+  const char* wanted = std::is_same_v<T, bool> ? "true or false" : std::is_same_v<T, int> ? "an integer"
+                       : std::is_same_v<T, double> ? "a number" : "a string";
+  throw std::runtime_error("parameter ~" + key + " = " + shown.str() + ": expected " + wanted);
+}
+
+// ~origin: [x, y, z] of the node's frame in ~parent_frame.
+std::vector<double> originParam(const ros::NodeHandle& pnh) {
+  XmlRpc::XmlRpcValue v;
+  if (!pnh.getParam("origin", v)) return {0.0, 0.0, 0.0};
+  std::vector<double> xyz;
+  if (v.getType() == XmlRpc::XmlRpcValue::TypeArray && v.size() == 3) {
+    for (int i = 0; i < 3; ++i) {
+      if (v[i].getType() == XmlRpc::XmlRpcValue::TypeDouble) xyz.push_back(static_cast<double>(v[i]));
+      else if (v[i].getType() == XmlRpc::XmlRpcValue::TypeInt) xyz.push_back(static_cast<int>(v[i]));
+    }
+  }
+  if (xyz.size() != 3 || !std::isfinite(xyz[0] + xyz[1] + xyz[2])) {
+    std::ostringstream shown;
+    v.write(shown);
+    throw std::runtime_error("parameter ~origin = " + shown.str() + ": expected [x, y, z], three finite numbers (metres)");
+  }
+  return xyz;
+}
+
+// The one check of ~publish_rate, shared by the parameter and reconfigure; "" if allowed.
+std::string publishRateError(double hz) {
+  if (hz > 0.0 && hz <= 1000.0) return "";
+  return "publish_rate = " + std::to_string(hz) + ": allowed range (0, 1000] Hz";
+}
+
+constexpr double kQuietPeriodS = 1.0;  // outside Running: publish on change, else once a second
 }  // namespace
 
 const char* DropletSphNode::stateName(State s) {
@@ -43,19 +106,22 @@ const char* DropletSphNode::stateName(State s) {
 }
 
 DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
-  std::string scenePath, sceneYaml;
-  pnh.param<std::string>("scene", scenePath, "");
-  pnh.param<std::string>("scene_yaml", sceneYaml, "");
-  pnh.param<std::string>("frame_id", frameId_, "droplet_sph");
-  pnh.param<std::string>("parent_frame", parentFrame_, "world");
-  pnh.param("mirror_symmetry", mirrorSymmetry_, true);
-  pnh.param<std::string>("output_dir", outputDir_, "");
-  pnh.param("publish_rate", publishRate_, 10.0);
-  pnh.param("autostart", autostart_, true);
-  pnh.param("exit_at_end", exitAtEnd_, false);
-  pnh.param("checkpoint_every", checkpointEvery_, 0.0);
-  int maxCloud = 250000;
-  pnh.param("max_cloud_points", maxCloud, maxCloud);
+  const std::string ns = ros::this_node::getNamespace();  // "/" or "/left"
+  const std::string scenePath = typedParam<std::string>(pnh, "scene", "");
+  const std::string sceneYaml = typedParam<std::string>(pnh, "scene_yaml", "");
+  frameId_ = typedParam<std::string>(pnh, "frame_id", ns.size() > 1 ? ns.substr(1) + "/droplet_sph" : "droplet_sph");
+  parentFrame_ = typedParam<std::string>(pnh, "parent_frame", "world");
+  origin_ = originParam(pnh);
+  mirrorSymmetry_ = typedParam(pnh, "mirror_symmetry", true);
+  outputDir_ = typedParam<std::string>(pnh, "output_dir", "");
+  publishRate_ = typedParam(pnh, "publish_rate", 10.0);
+  autostart_ = typedParam(pnh, "autostart", true);
+  exitAtEnd_ = typedParam(pnh, "exit_at_end", false);
+  checkpointEvery_ = typedParam(pnh, "checkpoint_every", 0.0);
+  publishClock_ = typedParam(pnh, "publish_clock", true);
+  clockRate_ = typedParam(pnh, "clock_rate", 50.0);
+  threads_ = typedParam(pnh, "threads", 0);
+  const int maxCloud = typedParam(pnh, "max_cloud_points", 250000);
   if (maxCloud != 0 && !(maxCloud >= 1000 && maxCloud <= 100000000))
     throw std::runtime_error("parameter ~max_cloud_points = " + std::to_string(maxCloud) +
                              ": allowed range [1000, 100000000], or 0 for every particle");
@@ -65,15 +131,31 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
                              ": allowed range [0, inf) (sim time; 0 = off)");
   checkpoints_ = Schedule(checkpointEvery_);
   checkpoints_.skipPast(0.0);
-  if (!(publishRate_ > 0.0 && publishRate_ <= 1000.0))
-    throw std::runtime_error("parameter ~publish_rate = " + std::to_string(publishRate_) + ": allowed range (0, 1000] Hz");
+  if (const std::string e = publishRateError(publishRate_); !e.empty()) throw std::runtime_error("parameter ~" + e);
   snapPeriodS_ = 1.0 / publishRate_;
+  if (!(clockRate_ > 0.0 && clockRate_ <= 1000.0))
+    throw std::runtime_error("parameter ~clock_rate = " + std::to_string(clockRate_) + ": allowed range (0, 1000] Hz");
+  if (threads_ < 0 || threads_ > 1024)
+    throw std::runtime_error("parameter ~threads = " + std::to_string(threads_) + ": allowed range [0, 1024] (0: OpenMP's default)");
   if (frameId_.empty()) throw std::runtime_error("parameter ~frame_id is empty: give a frame name");
   if (parentFrame_ == frameId_)
     throw std::runtime_error("parameter ~parent_frame = '" + parentFrame_ + "' is ~frame_id itself: give another frame, or \"\" for none");
   if (scenePath.empty() == sceneYaml.empty())
     throw std::runtime_error("give exactly one of the parameters ~scene (a path) or ~scene_yaml (inline YAML)");
   scene_ = scenePath.empty() ? loadSceneText(sceneYaml) : loadSceneFile(scenePath);  // SceneError is one line
+  // `rosparam get` shows the parameters in force, defaults included.
+  pnh.setParam("frame_id", frameId_), pnh.setParam("parent_frame", parentFrame_);
+  pnh.setParam("origin", XmlRpc::XmlRpcValue(std::string()));  // replaced below by the list
+  {
+    XmlRpc::XmlRpcValue xyz;
+    for (int i = 0; i < 3; ++i) xyz[i] = origin_[i];
+    pnh.setParam("origin", xyz);
+  }
+  pnh.setParam("mirror_symmetry", mirrorSymmetry_), pnh.setParam("output_dir", outputDir_);
+  pnh.setParam("publish_rate", publishRate_), pnh.setParam("autostart", autostart_);
+  pnh.setParam("exit_at_end", exitAtEnd_), pnh.setParam("checkpoint_every", checkpointEvery_);
+  pnh.setParam("publish_clock", publishClock_), pnh.setParam("clock_rate", clockRate_);
+  pnh.setParam("threads", threads_), pnh.setParam("max_cloud_points", maxCloud);
 
   // The solver is built, measured and stepped on one thread, the solver thread: had this
   // thread built it, its OpenMP team would stay beside the solver thread's, libgomp would count
@@ -84,6 +166,7 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   std::shared_future<void> goSignal = go.get_future().share();
   worker_ = std::thread([this, &built, goSignal] {
     try {
+      if (threads_ > 0) omp_set_num_threads(threads_);  // this thread's parallel regions
       solver_ = std::make_unique<Solver>(scene_);
       initialMass_ = totalMass(*solver_);
       if (!outputDir_.empty()) {
@@ -108,6 +191,9 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     advertiseAll();
     timer_ = nh.createWallTimer(ros::WallDuration(1.0 / publishRate_), &DropletSphNode::onPublish, this);
     masterWatch_ = nh.createWallTimer(ros::WallDuration(1.0), &DropletSphNode::onMasterWatch, this);
+    if (publishClock_) clockTimer_ = nh.createWallTimer(ros::WallDuration(1.0 / clockRate_), &DropletSphNode::onClock, this);
+    diagnosedAt_ = ros::WallTime::now();
+    diagnosticsTimer_ = nh.createWallTimer(ros::WallDuration(1.0), &DropletSphNode::onDiagnostics, this);
   } catch (...) {
     quit_ = true;
     go.set_value();
@@ -115,16 +201,28 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
     throw;
   }
   go.set_value();
-  ROS_INFO("droplet_sph_node: scene '%s', %zu fluid + %zu wall particles, publishing at %.1f Hz in frame '%s'",
-           scene_.name.c_str(), solver_->particles().nFluid, solver_->particles().nWall, publishRate_,
-           frameId_.c_str());
+  ROS_INFO("%s: scene '%s', %zu fluid + %zu wall particles, publishing at %.1f Hz in frame '%s', %d threads, %s",
+           me(), scene_.name.c_str(), solver_->particles().nFluid, solver_->particles().nWall, publishRate_,
+           frameId_.c_str(), threads_ > 0 ? threads_ : omp_get_max_threads(),
+           ros::Time::isSimTime() ? "stamps in sim time (use_sim_time)" : "stamps in wall time");
   for (const std::string& note : {angleRangeNote(scene_.wetting), backgroundNote(scene_), kernelNote(scene_), capBaseNote(scene_)})
-    if (!note.empty()) ROS_WARN("droplet_sph_node: %s", note.c_str());
+    if (!note.empty()) ROS_WARN("%s: %s", me(), note.c_str());
 }
 
 DropletSphNode::~DropletSphNode() {
   quit_ = true;
   if (worker_.joinable()) worker_.join();
+  // A run neither finished nor failed ends as a stop (SIGINT, SIGTERM, a launch shutdown,
+  // rosnode kill): its last state and summary.json stay on disk.
+  if (recorder_ && state_ != State::Finished && state_ != State::Failed) {
+    try {
+      recorder_->recordNow(*solver_);
+      recorder_->writeSummary(*solver_, "stopped", "");
+      ROS_INFO("%s: stopped at t = %g; summary in %s", me(), solver_->time(), recorder_->outDir().c_str());
+    } catch (const std::exception& e) {
+      ROS_ERROR("%s: could not record the stopped run: %s", me(), e.what());
+    }
+  }
 }
 
 // ------------------------------------------------------------------ solver thread
@@ -134,6 +232,7 @@ void DropletSphNode::solverLoop() {
   auto lastSnap = clock::now(), rateStart = clock::now();
   long rateSteps = 0;
   double rateSim = 0.0, stepsPerS = 0.0, rtf = 0.0;
+  State snapped = state_;  // the state of the last snapshot: a new state is shown at once
   while (!quit_) {
     State state;
     std::string error;
@@ -162,13 +261,33 @@ void DropletSphNode::solverLoop() {
             recorder_ = std::make_unique<Recorder>(outputDir_ + "/reset_" + std::to_string(++resets_), scene_);
             recorder_->observe(*solver_);
           }
-          if (state_ == State::Finished || state_ == State::Failed) state_ = State::Paused;
+          if (state_ == State::Finished || state_ == State::Failed) state_ = startState();
+          simTime_ = solver_->time();
           lastError_.clear();
           lastSnap = clock::time_point{};  // publish the reset state at once
+        }
+        if (checkpointRequest_) {
+          try {
+            if (!recorder_) throw std::runtime_error("recording has stopped (see last_error): no folder to write to");
+            const std::string path = std::filesystem::absolute(recorder_->outDir() + "/checkpoint.h5").string();
+            writeCheckpoint(*solver_, path);
+            checkpointRequest_->set_value(path + " (t = " + std::to_string(solver_->time()) + ", step " +
+                                          std::to_string(solver_->stepCount()) + ")");
+          } catch (...) {
+            checkpointRequest_->set_exception(std::current_exception());
+          }
+          checkpointRequest_.reset();
         }
         if (pendingAngle_) {
           const AngleChange change = *pendingAngle_;
           pendingAngle_.reset();
+          // The scene a reset starts from keeps the law in force (a finished run's too).
+          WettingProps& w = scene_.wetting;
+          w.law = change.law;
+          if (change.law == WettingProps::AngleLaw::Static) w.thetaDeg = change.theta * kDeg;
+          if (change.law == WettingProps::AngleLaw::Kistler) w.thetaEDeg = change.theta * kDeg;
+          if (change.law == WettingProps::AngleLaw::Hysteresis || change.law == WettingProps::AngleLaw::KistlerHysteresis)
+            w.thetaRDeg = change.thetaR * kDeg, w.thetaADeg = change.thetaA * kDeg;
           switch (change.law) {
             case WettingProps::AngleLaw::Static: solver_->setContactAngle(change.theta); break;
             case WettingProps::AngleLaw::Kistler: solver_->setDynamicContactAngle(change.theta); break;
@@ -192,6 +311,7 @@ void DropletSphNode::solverLoop() {
       try {
         const double t0 = solver_->time();
         solver_->step();
+        simTime_ = solver_->time();
         if (recorder_) {
           recorder_->observe(*solver_);
           // Periodic checkpoints next to the run's record (droplet_sph_run --restart reads them).
@@ -208,15 +328,15 @@ void DropletSphNode::solverLoop() {
             recorder_->recordNow(*solver_);
             recorder_->writeSummary(*solver_, "failed", e.what());
           } catch (const std::exception& io) {
-            ROS_ERROR("droplet_sph_node: could not record the failed run: %s", io.what());
+            ROS_ERROR("%s: could not record the failed run: %s", me(), io.what());
           }
         }
-        ROS_ERROR("droplet_sph_node: %s (paused; reset or load a scene)", e.what());
+        ROS_ERROR("%s: %s (paused; reset or load a scene)", me(), e.what());
       } catch (const std::exception& e) {  // output (HDF5, disk): pause, keep serving
         std::lock_guard<std::mutex> lock(mutex_);
         state_ = State::Paused, stepBudget_ = 0, lastError_ = std::string("output failed: ") + e.what();
         state = state_, error = lastError_;
-        ROS_ERROR("droplet_sph_node: %s (paused)", lastError_.c_str());
+        ROS_ERROR("%s: %s (paused)", me(), lastError_.c_str());
       }
       std::lock_guard<std::mutex> lock(mutex_);
       if (stepBudget_ > 0 && --stepBudget_ == 0 && state_ != State::Failed) state_ = State::Paused;
@@ -228,7 +348,7 @@ void DropletSphNode::solverLoop() {
             recorder_->writeSummary(*solver_, "finished", "");
           } catch (const std::exception& e) {
             lastError_ = std::string("output failed: ") + e.what();
-            ROS_ERROR("droplet_sph_node: %s", lastError_.c_str());
+            ROS_ERROR("%s: %s", me(), lastError_.c_str());
           }
         }
       }
@@ -244,8 +364,8 @@ void DropletSphNode::solverLoop() {
     }
     // A fresh state for each publication (the timer and this loop drift apart by at most one
     // period); each snapshot measures the drop (Diagnostics) on this thread.
-    if (now - lastSnap >= std::chrono::duration<double>(snapPeriodS_.load()) || state == State::Finished) {
-      lastSnap = now;
+    if (now - lastSnap >= std::chrono::duration<double>(snapPeriodS_.load()) || state != snapped) {
+      lastSnap = now, snapped = state;
       {
         std::lock_guard<std::mutex> lock(snapMutex_);
         snap_.stepsPerS = stepsPerS;
@@ -254,7 +374,7 @@ void DropletSphNode::solverLoop() {
       takeSnapshot(state, error);
       if (state == State::Finished && exitAtEnd_) {
         std::this_thread::sleep_for(std::chrono::duration<double>(2.0 * snapPeriodS_.load()));  // let it publish
-        ROS_INFO("droplet_sph_node: finished at t = %g (exit_at_end)", solver_->time());
+        ROS_INFO("%s: finished at t = %g (exit_at_end)", me(), solver_->time());
         ros::shutdown();
         return;
       }
@@ -287,7 +407,8 @@ void DropletSphNode::advertiseAll() {
   std::lock_guard<std::mutex> lock(registrationMutex_);
   // Old handles first: a topic still advertised by this node would not be registered again.
   // Shutting one down waits for its running callbacks, so no other lock is held meanwhile.
-  for (ros::Publisher* p : {&particlesPub_, &anglePub_, &spreadPub_, &statusPub_, &markersPub_}) p->shutdown();
+  for (ros::Publisher* p : {&particlesPub_, &anglePub_, &spreadPub_, &statusPub_, &markersPub_, &clockPub_, &diagnosticsPub_})
+    p->shutdown();
   for (ros::ServiceServer& s : services_) s.shutdown();
   services_.clear();
   std::unique_ptr<dynamic_reconfigure::Server<DropletSphConfig>> old;
@@ -302,12 +423,15 @@ void DropletSphNode::advertiseAll() {
   spreadPub_ = pnh_.advertise<SpreadFactor>("spread_factor", 10);
   statusPub_ = pnh_.advertise<SolverStatus>("status", 10);
   markersPub_ = pnh_.advertise<visualization_msgs::MarkerArray>("markers", 2);
+  if (publishClock_) clockPub_ = pnh_.advertise<rosgraph_msgs::Clock>("/clock", 10);
+  diagnosticsPub_ = pnh_.advertise<diagnostic_msgs::DiagnosticArray>("/diagnostics", 10);
   if (!parentFrame_.empty()) {  // so that rviz's fixed frame (world) has our frame: no TF warning
     staticTf_ = std::make_unique<tf2_ros::StaticTransformBroadcaster>();
     geometry_msgs::TransformStamped tf;
     tf.header.stamp = ros::Time::now();
     tf.header.frame_id = parentFrame_;
     tf.child_frame_id = frameId_;
+    tf.transform.translation.x = origin_[0], tf.transform.translation.y = origin_[1], tf.transform.translation.z = origin_[2];
     tf.transform.rotation.w = 1.0;
     staticTf_->sendTransform(tf);
   }
@@ -316,6 +440,18 @@ void DropletSphNode::advertiseAll() {
   services_.push_back(pnh_.advertiseService("load_scene", &DropletSphNode::onLoadScene, this));
   services_.push_back(pnh_.advertiseService("save_snapshot", &DropletSphNode::onSaveSnapshot, this));
   services_.push_back(pnh_.advertiseService("load_checkpoint", &DropletSphNode::onLoadCheckpoint, this));
+  // std_srvs beside ~control, with gazebo's names as aliases.
+  for (const auto& [command, names] : {std::pair<std::string, std::vector<std::string>>{"pause", {"pause", "pause_physics"}},
+                                       {"resume", {"unpause", "unpause_physics"}},
+                                       {"reset", {"reset", "reset_simulation"}}}) {
+    for (const std::string& name : names) {
+      const std::string c = command;
+      services_.push_back(pnh_.advertiseService<std_srvs::Empty::Request, std_srvs::Empty::Response>(
+          name, [this, c](std_srvs::Empty::Request& q, std_srvs::Empty::Response& r) { return onEmptyControl(c, q, r); }));
+    }
+  }
+  services_.push_back(pnh_.advertiseService("step", &DropletSphNode::onStepOnce, this));
+  services_.push_back(pnh_.advertiseService("write_checkpoint", &DropletSphNode::onWriteCheckpoint, this));
   boost::recursive_mutex::scoped_lock reconfigureLock(reconfigureMutex_);
   reconfigure_ = std::make_unique<dynamic_reconfigure::Server<DropletSphConfig>>(reconfigureMutex_, pnh_);
   reconfigure_->updateConfig(inForce_);
@@ -326,19 +462,23 @@ void DropletSphNode::onMasterWatch(const ros::WallTimerEvent&) {
   XmlRpc::XmlRpcValue args, result, payload;
   args[0] = ros::this_node::getName();
   if (!ros::master::execute("getPid", args, result, payload, false) || payload.getType() != XmlRpc::XmlRpcValue::TypeInt) {
-    if (!masterLost_) ROS_WARN("droplet_sph_node: the master at %s is gone; the run goes on", ros::master::getURI().c_str());
+    if (!masterLost_) ROS_WARN("%s: the master at %s is gone; the run goes on", me(), ros::master::getURI().c_str());
     masterLost_ = true;
     return;
   }
   const int pid = static_cast<int>(payload);
   if (masterPid_ != 0 && (pid != masterPid_ || masterLost_)) {
     advertiseAll();
-    ROS_WARN("droplet_sph_node: a new master (pid %d): topics, services and the reconfigure server registered again", pid);
+    ROS_WARN("%s: a new master (pid %d): topics, services and the reconfigure server registered again", me(), pid);
   }
   masterPid_ = pid, masterLost_ = false;
 }
 
 // ------------------------------------------------------------------ publishing
+
+ros::Time DropletSphNode::stampOf(double simTime) const {
+  return ros::Time::isSimTime() ? ros::Time(simTime) : ros::Time(ros::WallTime::now().toSec());
+}
 
 void DropletSphNode::onPublish(const ros::WallTimerEvent&) {
   std::lock_guard<std::mutex> registration(registrationMutex_);
@@ -347,8 +487,19 @@ void DropletSphNode::onPublish(const ros::WallTimerEvent&) {
     std::lock_guard<std::mutex> lock(snapMutex_);
     s = snap_;
   }
+  // Running: every period. Otherwise only what changed, and once a second for late subscribers.
+  const ros::WallTime now = ros::WallTime::now();
+  const bool changed = s.diag.step != shown_.step || s.state != shown_.state || s.lastError != shown_.error ||
+                       !(s.diag.thetaDDeg == shown_.thetaDDeg || (std::isnan(s.diag.thetaDDeg) && std::isnan(shown_.thetaDDeg)));
+  if (s.state != State::Running && !changed && (now - shown_.at).toSec() < kQuietPeriodS) return;
+  if (s.state != shown_.state) {  // reconfigure's paused field follows the state
+    const bool paused = s.state != State::Running;
+    showInReconfigure([&](DropletSphConfig& c) { c.paused = paused; });
+  }
+  shown_ = Shown{s.diag.step, s.state, s.diag.thetaDDeg, s.lastError, now};
+  if (s.state == State::Running) ++publications_;
   std_msgs::Header header;
-  header.stamp = ros::Time::now();
+  header.stamp = stampOf(s.diag.time);
   header.frame_id = frameId_;
   particlesPub_.publish(toPointCloud2(s.frame, frameId_, header.stamp, s.mirrors));
   markersPub_.publish(toMarkers(s.diag, s.mirrors, s.outlines, s.scale, frameId_, header.stamp));
@@ -381,6 +532,39 @@ void DropletSphNode::onPublish(const ros::WallTimerEvent&) {
   status.mass_drift_rel = s.massDrift;
   status.last_error = s.lastError;
   statusPub_.publish(status);
+}
+
+void DropletSphNode::onClock(const ros::WallTimerEvent&) {
+  const double t = simTime_.load();
+  if (t <= 0.0) return;  // from the first step on: a clock at 0 reads as "no time yet"
+  rosgraph_msgs::Clock clock;
+  clock.clock = ros::Time(t);
+  std::lock_guard<std::mutex> registration(registrationMutex_);
+  clockPub_.publish(clock);
+}
+
+void DropletSphNode::onDiagnostics(const ros::WallTimerEvent&) {
+  std::lock_guard<std::mutex> registration(registrationMutex_);
+  Snapshot s;
+  {
+    std::lock_guard<std::mutex> lock(snapMutex_);
+    s = snap_;
+  }
+  const ros::WallTime now = ros::WallTime::now();
+  Health h;
+  h.state = stateName(s.state);
+  h.simTime = s.diag.time;
+  h.step = s.diag.step;
+  h.publishRateAsked = publishRate_;
+  h.publishRate = (publications_ - publicationsSeen_) / std::max(1e-9, (now - diagnosedAt_).toSec());
+  h.realTimeFactor = s.realTimeFactor, h.stepsPerS = s.stepsPerS;
+  h.massDrift = s.massDrift, h.densityDeviation = s.diag.maxDensityDev;
+  h.lastError = s.lastError;
+  publicationsSeen_ = publications_, diagnosedAt_ = now;
+  diagnostic_msgs::DiagnosticArray array;
+  array.header.stamp = stampOf(s.diag.time);
+  array.status.push_back(toDiagnosticStatus(h, ros::this_node::getName()));
+  diagnosticsPub_.publish(array);
 }
 
 // ------------------------------------------------------------------ services
@@ -443,12 +627,14 @@ void DropletSphNode::applyAngle(const SetContactAngle::Request& req, SetContactA
                             : "theta_D = " + std::to_string(req.theta_deg) + " degrees from the next step";
     }
     res.success = true;
+    if (state_ == State::Finished || state_ == State::Failed)
+      res.message += std::string("; the run is ") + stateName(state_) + ": in force from the reset on";
     Scene askedScene = scene;
     askedScene.wetting = asked;
     for (const std::string& note : {angleRangeNote(asked), capBaseNote(askedScene)}) {
       if (note.empty()) continue;
       res.message += "; note: " + note;
-      ROS_WARN("droplet_sph_node: %s", note.c_str());
+      ROS_WARN("%s: %s", me(), note.c_str());
     }
   }
 }
@@ -462,39 +648,83 @@ bool DropletSphNode::onControl(Control::Request& req, Control::Response& res) {
 
 void DropletSphNode::applyControl(const Control::Request& req, Control::Response& res) {
   std::lock_guard<std::mutex> lock(mutex_);
-  res.success = true;
-  const std::string& c = req.command;
+  res.success = transition(req.command, req.steps, res.message);
+}
+
+bool DropletSphNode::transition(const std::string& c, uint32_t steps, std::string& message) {
+  const bool over = state_ == State::Finished || state_ == State::Failed;
+  const std::string refused = std::string("state is ") + stateName(state_) + ": reset or load a scene first";
   if (c == "start" || c == "resume") {
-    if (state_ == State::Finished || state_ == State::Failed) {
-      res.success = false;
-      res.message = std::string("state is ") + stateName(state_) + ": reset or load a scene first";
-    } else {
-      state_ = State::Running, stepBudget_ = 0;
-      res.message = "running";
-    }
+    if (over) return message = refused, false;
+    state_ = State::Running, stepBudget_ = 0;
+    message = "running";
   } else if (c == "pause") {
-    if (state_ == State::Running || state_ == State::Idle) state_ = State::Paused;
-    stepBudget_ = 0;
-    res.message = std::string("state ") + stateName(state_);
+    if (over) return message = refused, false;
+    state_ = State::Paused, stepBudget_ = 0;
+    message = "paused";
   } else if (c == "step") {
-    if (req.steps < 1 || req.steps > 1000000) {
-      res.success = false;
-      res.message = "steps = " + std::to_string(req.steps) + ": allowed range [1, 1000000]";
-    } else if (state_ == State::Finished || state_ == State::Failed) {
-      res.success = false;
-      res.message = std::string("state is ") + stateName(state_) + ": reset or load a scene first";
-    } else {
-      state_ = State::Paused, stepBudget_ = req.steps;
-      res.message = "stepping " + std::to_string(req.steps) + " steps, then paused";
-    }
+    if (steps < 1 || steps > 1000000)
+      return message = "steps = " + std::to_string(steps) + ": allowed range [1, 1000000]", false;
+    if (over) return message = refused, false;
+    state_ = State::Paused, stepBudget_ = steps;
+    message = "stepping " + std::to_string(steps) + (steps == 1 ? " step" : " steps") + ", then paused";
   } else if (c == "reset") {
     resetRequested_ = true, stepBudget_ = 0;
-    if (state_ == State::Finished || state_ == State::Failed) state_ = State::Paused;
-    res.message = "reset to t = 0";
+    if (over) state_ = startState();
+    message = std::string("reset to t = 0, ") + stateName(state_);
   } else {
-    res.success = false;
-    res.message = "command = '" + c + "': allowed start, pause, resume, step, reset";
+    return message = "command = '" + c + "': allowed start, pause, resume, step, reset", false;
   }
+  return true;
+}
+
+bool DropletSphNode::onEmptyControl(const std::string& command, std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
+  std::string message;
+  bool applied;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    applied = transition(command, 0, message);
+  }
+  // std_srvs/Empty has no reply: a refusal is the call's failure, its reason in the log.
+  if (!applied) ROS_WARN("%s: %s refused: %s", me(), command.c_str(), message.c_str());
+  else if (command != "reset") showInReconfigure([&](DropletSphConfig& cfg) { cfg.paused = command == "pause"; });
+  return applied;
+}
+
+bool DropletSphNode::onStepOnce(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  std::lock_guard<std::mutex> lock(mutex_);
+  res.success = transition("step", 1, res.message);
+  return true;
+}
+
+bool DropletSphNode::onWriteCheckpoint(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
+  res.success = false;
+  if (outputDir_.empty()) {
+    res.message = "no ~output_dir: a checkpoint is written next to the run's record (set ~output_dir)";
+    return true;
+  }
+  std::future<std::string> written;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (state_ == State::Failed) {
+      res.message = "state is failed: a blown-up state is not worth continuing (reset or load a scene)";
+      return true;
+    }
+    checkpointRequest_.emplace();
+    written = checkpointRequest_->get_future();
+  }
+  // The solver thread writes it between two steps (Checkpoint.hpp: atomically).
+  if (written.wait_for(std::chrono::seconds(60)) != std::future_status::ready) {
+    res.message = "no checkpoint within 60 s (a step that long?)";
+    return true;
+  }
+  try {
+    res.message = "wrote " + written.get();
+    res.success = true;
+  } catch (const std::exception& e) {
+    res.message = std::string("checkpoint failed: ") + e.what();
+  }
+  return true;
 }
 
 void DropletSphNode::onReconfigure(DropletSphConfig& config, uint32_t level) {
@@ -511,29 +741,33 @@ void DropletSphNode::onReconfigure(DropletSphConfig& config, uint32_t level) {
     req.theta_a_deg = config.theta_a_deg, req.theta_r_deg = config.theta_r_deg;
     applyAngle(req, res);
     if (res.success) {
-      ROS_INFO("droplet_sph_node: reconfigure: %s", res.message.c_str());
+      ROS_INFO("%s: reconfigure: %s", me(), res.message.c_str());
       inForce_.angle_law = config.angle_law, inForce_.theta_deg = config.theta_deg;
       inForce_.theta_e_deg = config.theta_e_deg, inForce_.theta_a_deg = config.theta_a_deg;
       inForce_.theta_r_deg = config.theta_r_deg;
     } else {
-      ROS_WARN("droplet_sph_node: reconfigure refused: %s", res.message.c_str());
+      ROS_WARN("%s: reconfigure refused: %s (reconfigure clamps a value to [0, 180] first)", me(), res.message.c_str());
     }
   }
   if (level & kRate) {
-    publishRate_ = config.publish_rate;  // the server clamps it to the .cfg's [0.1, 1000]
-    snapPeriodS_ = 1.0 / publishRate_;
-    timer_.setPeriod(ros::WallDuration(1.0 / publishRate_));
-    inForce_.publish_rate = publishRate_;
+    if (const std::string e = publishRateError(config.publish_rate); !e.empty()) {
+      ROS_WARN("%s: reconfigure refused: %s", me(), e.c_str());
+    } else {
+      publishRate_ = config.publish_rate;
+      snapPeriodS_ = 1.0 / publishRate_;
+      timer_.setPeriod(ros::WallDuration(1.0 / publishRate_));
+      inForce_.publish_rate = publishRate_;
+    }
   }
   if (level & kPause) {
     Control::Request req;
     Control::Response res;
     req.command = config.paused ? "pause" : "resume";
-    applyControl(req, res);
+    applyControl(req, res);  // the same state machine as ~control
     if (res.success)
       inForce_.paused = config.paused;
     else
-      ROS_WARN("droplet_sph_node: reconfigure refused: %s", res.message.c_str());
+      ROS_WARN("%s: reconfigure refused: %s", me(), res.message.c_str());
   }
   config = inForce_;  // what was refused returns to the value in force
 }
@@ -549,7 +783,7 @@ std::string DropletSphNode::queueScene(std::unique_ptr<Scene> scene, std::option
   for (const std::string& note : {angleRangeNote(scene->wetting), backgroundNote(*scene), kernelNote(*scene), capBaseNote(*scene)}) {
     if (note.empty()) continue;
     notes += "; note: " + note;
-    ROS_WARN("droplet_sph_node: scene '%s': %s", scene->name.c_str(), note.c_str());
+    ROS_WARN("%s: scene '%s': %s", me(), scene->name.c_str(), note.c_str());
   }
   const WettingProps wetting = scene->wetting;
   {
@@ -573,6 +807,8 @@ bool DropletSphNode::onLoadScene(LoadScene::Request& req, LoadScene::Response& r
     res.message = "loaded scene '" + scene->name + "' (" + std::to_string(probe.particles().nFluid) + " fluid particles)";
     res.message += queueScene(std::move(scene), std::nullopt);  // a fresh start
     res.success = true;
+    pnh_.setParam("scene", req.path.empty() ? std::string() : std::filesystem::absolute(req.path).string());
+    pnh_.setParam("scene_yaml", req.yaml);
   } catch (const std::exception& e) {
     res.message = e.what();
   }
@@ -589,8 +825,10 @@ bool DropletSphNode::onLoadCheckpoint(LoadCheckpoint::Request& req, LoadCheckpoi
                   std::to_string(probe.time()) + ", step " + std::to_string(probe.stepCount());
     res.message += queueScene(std::make_unique<Scene>(std::move(c.scene)), std::move(c.state));
     res.success = true;
+    pnh_.setParam("scene", std::string()), pnh_.setParam("scene_yaml", std::string());
+    pnh_.setParam("checkpoint", std::filesystem::absolute(req.path).string());
   } catch (const std::exception& e) {
-    res.message = req.path + ": " + e.what();
+    res.message = e.what();  // each names the file
   }
   return true;
 }

@@ -198,4 +198,49 @@ visualization_msgs::MarkerArray toMarkers(const Diagnostics& d, const std::vecto
   return array;
 }
 
+diagnostic_msgs::DiagnosticStatus toDiagnosticStatus(const Health& h, const std::string& nodeName) {
+  using diagnostic_msgs::DiagnosticStatus;
+  DiagnosticStatus d;
+  d.name = nodeName + ": solver";
+  d.hardware_id = nodeName;
+  std::vector<std::string> warnings;
+  auto number = [](double v) {
+    char b[32];
+    std::snprintf(b, sizeof b, "%.4g", v);
+    return std::string(b);
+  };
+  if (h.state == "running" && h.publishRate < kRateWarnFraction * h.publishRateAsked)
+    warnings.push_back("publishing at " + number(h.publishRate) + " Hz of " + number(h.publishRateAsked) + " asked");
+  if (h.densityDeviation > kDensityWarn)
+    warnings.push_back("density deviation " + number(100 * h.densityDeviation) + "% (> " + number(100 * kDensityWarn) + "%)");
+  if (std::abs(h.massDrift) > kMassWarn) warnings.push_back("mass drift " + number(h.massDrift));
+  if (h.state == "failed" || !h.lastError.empty()) {
+    d.level = DiagnosticStatus::ERROR;
+    d.message = h.state + ": " + (h.lastError.empty() ? "failed" : h.lastError);
+  } else if (!warnings.empty()) {
+    d.level = DiagnosticStatus::WARN;
+    d.message = h.state;
+    for (const std::string& w : warnings) d.message += "; " + w;
+  } else {
+    d.level = DiagnosticStatus::OK;
+    d.message = h.state;
+  }
+  auto add = [&](const std::string& key, const std::string& value) {
+    diagnostic_msgs::KeyValue kv;
+    kv.key = key, kv.value = value;
+    d.values.push_back(kv);
+  };
+  add("state", h.state);
+  add("sim_time", number(h.simTime));
+  add("step", std::to_string(h.step));
+  add("publish_rate_hz", number(h.publishRate));
+  add("publish_rate_asked_hz", number(h.publishRateAsked));
+  add("real_time_factor", number(h.realTimeFactor));
+  add("steps_per_s", number(h.stepsPerS));
+  add("mass_drift_rel", number(h.massDrift));
+  add("density_deviation", number(h.densityDeviation));
+  add("last_error", h.lastError);
+  return d;
+}
+
 }  // namespace droplet_sph

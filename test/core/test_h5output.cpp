@@ -1,5 +1,7 @@
 #include "droplet_sph/core/H5Output.hpp"
 
+#include "droplet_sph/core/Checkpoint.hpp"
+
 #include <gtest/gtest.h>
 #include <hdf5.h>
 #include <sys/wait.h>
@@ -216,6 +218,21 @@ TEST_F(H5OutputTest, ReadHelpersThrowOnMissingObjects) {
     EXPECT_NE(msg.find(file_), std::string::npos) << msg;
     EXPECT_NE(msg.find("/frames/0/nope"), std::string::npos) << msg;
   }
+}
+
+// A snapshot (frames, no /format) given where a checkpoint is expected: the error names the
+// kind of file, not the first dataset the reader misses.
+TEST_F(H5OutputTest, ACheckpointReadOfASnapshotSaysItIsNotACheckpoint) {
+  { H5Output out(file_, kScene); out.writeFrame(frameA()); }
+  EXPECT_TRUE(h5HasRootLink(file_, "frames"));
+  EXPECT_FALSE(h5HasRootLink(file_, "format"));
+  try {
+    readCheckpoint(file_);
+    ADD_FAILURE() << "a snapshot was read as a checkpoint";
+  } catch (const H5Error& e) {
+    EXPECT_NE(std::string(e.what()).find("is a snapshot or run record (frames), not a checkpoint"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(h5HasRootLink((dir_ / "missing.h5").string(), "frames"), H5Error);
 }
 
 TEST_F(H5OutputTest, ReadsFixedLengthStringAttribute) {

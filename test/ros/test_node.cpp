@@ -25,6 +25,7 @@
 #include "droplet_sph/LoadScene.h"
 #include "droplet_sph/SetContactAngle.h"
 #include "droplet_sph/SolverStatus.h"
+#include "wait_for.hpp"
 #include "droplet_sph/SpreadFactor.h"
 #include "droplet_sph/core/DynamicAngle.hpp"
 
@@ -47,17 +48,6 @@ template <class T>
 T get(T Latest::*field) {
   std::lock_guard<std::mutex> lock(latest.m);
   return latest.*field;
-}
-
-// Waits (spinning in the background) until pred() or the timeout.
-template <class Pred>
-bool waitFor(Pred pred, double seconds) {
-  const ros::WallTime end = ros::WallTime::now() + ros::WallDuration(seconds);
-  while (ros::WallTime::now() < end) {
-    if (pred()) return true;
-    ros::WallDuration(0.02).sleep();
-  }
-  return pred();
 }
 
 // A one-off service call (a new connection, as `rosservice call` makes it) that reached the
@@ -101,7 +91,7 @@ bool setAngle(double theta, const std::string& mode = "static", double thetaE = 
 // Status seen after the node had time to publish a fresh one.
 SolverStatus freshStatus() {
   const int n = get(&Latest::statusCount);
-  waitFor([&] { return get(&Latest::statusCount) >= n + 2; }, 3.0);
+  waitFor([&] { return get(&Latest::statusCount) >= n + 2; }, 5.0);  // paused: once a second
   return get(&Latest::status);
 }
 

@@ -70,5 +70,7 @@ double h5ReadDoubleAttribute(const std::string& file, const std::string& object,
                              const std::string& name);
 std::string h5ReadStringAttribute(const std::string& file, const std::string& object,
                                   const std::string& name);
+// Whether `file` (which must open as HDF5) has a link `name` in its root group.
+bool h5HasRootLink(const std::string& file, const std::string& name);
 
 }  // namespace droplet_sph

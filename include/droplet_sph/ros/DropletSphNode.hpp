@@ -1,13 +1,17 @@
 // The ROS node: a thin shell around one core Solver. The solver runs in its own thread;
-// service calls only validate and queue commands, and a wall-clock timer publishes the
-// latest snapshot, so neither ever waits for a step. No physics here.
+// service calls only validate and queue commands, and wall-clock timers publish the latest
+// snapshot, /clock and /diagnostics, so none ever waits for a step. No physics here.
+// The run's states and what each request does in each: docs/ros_api.md, "Run states".
 #pragma once
 #include <dynamic_reconfigure/server.h>
 #include <ros/ros.h>
+#include <std_srvs/Empty.h>
+#include <std_srvs/Trigger.h>
 #include <tf2_ros/static_transform_broadcaster.h>
 
 #include <atomic>
 #include <functional>
+#include <future>
 #include <memory>
 #include <mutex>
 #include <optional>
@@ -34,6 +38,8 @@ public:
   // Reads the parameters and loads the scene; throws std::runtime_error with a one-line
   // reason on a bad parameter or scene.
   DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh);
+  // Ends the run as a stop when it is neither finished nor failed: the last state recorded
+  // and summary.json written with status "stopped" (with ~output_dir).
   ~DropletSphNode();
 
 private:
@@ -52,12 +58,25 @@ private:
     double scale = 1.0;                // the domain's larger side, for marker sizes
     std::vector<std::vector<Vec2>> outlines;  // the solid bodies' surfaces (bodyOutlines)
   };
+  // What the last publication showed: outside Running the topics go out only when it changes,
+  // and once a second.
+  struct Shown {
+    long step = -1;
+    State state = State::Idle;
+    double thetaDDeg = NAN;
+    std::string error;
+    ros::WallTime at;
+  };
 
   void solverLoop();
   // The run's end: the scene's end time or, with time.rest and a record (~output_dir), rest.
   bool reachedEnd() const { return solver_->time() >= scene_.endTime || (recorder_ && recorder_->atRest()); }
   void takeSnapshot(State state, const std::string& error);
   void onPublish(const ros::WallTimerEvent&);
+  void onClock(const ros::WallTimerEvent&);
+  void onDiagnostics(const ros::WallTimerEvent&);
+  // A header stamp: the run's sim time under use_sim_time, wall time otherwise.
+  ros::Time stampOf(double simTime) const;
   // Publishers, services, the reconfigure server and the static transform, with the master.
   void advertiseAll();
   // roscpp does not register again with a restarted master: watch its pid, re-advertise.
@@ -67,6 +86,15 @@ private:
   // The checks and effects of the two services above, shared with onReconfigure.
   void applyAngle(const SetContactAngle::Request& req, SetContactAngle::Response& res);
   void applyControl(const Control::Request& req, Control::Response& res);
+  // The state machine: a run-control command (start, resume, pause, step, reset) in the
+  // state in force. Returns whether it applies; `message` says what it did or why not. mutex_.
+  bool transition(const std::string& command, uint32_t steps, std::string& message);
+  State startState() const { return autostart_ ? State::Running : State::Idle; }
+  // std_srvs: ~pause, ~unpause, ~reset (Empty; also ~pause_physics, ~unpause_physics,
+  // ~reset_simulation, gazebo's names), ~step (Trigger: one step), ~write_checkpoint.
+  bool onEmptyControl(const std::string& command, std_srvs::Empty::Request&, std_srvs::Empty::Response&);
+  bool onStepOnce(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
+  bool onWriteCheckpoint(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res);
   // dynamic_reconfigure (cfg/DropletSph.cfg): level bits say which fields changed.
   void onReconfigure(DropletSphConfig& config, uint32_t level);
   void showInReconfigure(const std::function<void(DropletSphConfig&)>& change);
@@ -78,7 +106,7 @@ private:
   bool onSaveSnapshot(SaveSnapshot::Request& req, SaveSnapshot::Response& res);
 
   // parameters
-  std::string frameId_ = "droplet_sph";
+  std::string frameId_ = "droplet_sph";  // default: <namespace>/droplet_sph
   std::string parentFrame_ = "world";  // a static identity transform parent -> frameId_ ("" none)
   bool mirrorSymmetry_ = true;
   std::string outputDir_;
@@ -88,13 +116,21 @@ private:
   double checkpointEvery_ = 0.0;  // sim time between checkpoints (0: none)
   Schedule checkpoints_;
   bool autostart_ = true, exitAtEnd_ = false;
+  bool publishClock_ = true;
+  double clockRate_ = 50.0;  // Hz of wall clock
+  int threads_ = 0;          // OpenMP threads of the solver (0: OpenMP's default)
+  std::vector<double> origin_{0.0, 0.0, 0.0};  // frameId_ in parentFrame_ (two nodes side by side)
 
   ros::NodeHandle pnh_;
   std::mutex registrationMutex_;  // the publishers and services below, while re-advertised
-  ros::Publisher particlesPub_, anglePub_, spreadPub_, statusPub_, markersPub_;
+  ros::Publisher particlesPub_, anglePub_, spreadPub_, statusPub_, markersPub_, clockPub_, diagnosticsPub_;
   std::unique_ptr<tf2_ros::StaticTransformBroadcaster> staticTf_;
   std::vector<ros::ServiceServer> services_;
-  ros::WallTimer timer_, masterWatch_;
+  ros::WallTimer timer_, masterWatch_, clockTimer_, diagnosticsTimer_;
+  Shown shown_;                  // the publish timer's (one callback at a time)
+  long publications_ = 0;        // by the publish timer, while running
+  long publicationsSeen_ = 0;    // by the diagnostics timer: the count at its last call
+  ros::WallTime diagnosedAt_;    // and when
   int masterPid_ = 0;
   bool masterLost_ = false;
   boost::recursive_mutex reconfigureMutex_;
@@ -114,6 +150,7 @@ private:
   std::optional<AngleChange> pendingAngle_;
   std::unique_ptr<Scene> pendingScene_;
   std::optional<SolverState> pendingState_;  // with pendingScene_: a checkpoint to continue
+  std::optional<std::promise<std::string>> checkpointRequest_;  // ~write_checkpoint: its path, when written
   std::string lastError_;
 
   // Owned by the solver thread.
@@ -127,6 +164,7 @@ private:
   std::mutex snapMutex_;
   Snapshot snap_;
 
+  std::atomic<double> simTime_{0.0};  // for /clock: the solver's time after its last step
   std::atomic<bool> quit_{false};
   std::thread worker_;
 };

@@ -1,5 +1,6 @@
 // The one place where core types become ROS messages (and back, for tests).
 #pragma once
+#include <diagnostic_msgs/DiagnosticStatus.h>
 #include <sensor_msgs/PointCloud2.h>
 #include <visualization_msgs/MarkerArray.h>
 
@@ -40,5 +41,25 @@ std::vector<std::vector<Vec2>> bodyOutlines(const Scene& scene);
 visualization_msgs::MarkerArray toMarkers(const Diagnostics& d, const std::vector<MirrorPlane>& mirrors,
                                           const std::vector<std::vector<Vec2>>& outlines, double scale,
                                           const std::string& frameId, const ros::Time& stamp);
+
+// The node's health for /diagnostics (docs/ros_api.md, "Diagnostics").
+struct Health {
+  std::string state;             // idle | running | paused | finished | failed
+  double simTime = 0.0;
+  long step = 0;
+  double publishRate = 0.0;      // publications per second while running (last second)
+  double publishRateAsked = 0.0;
+  double realTimeFactor = 0.0, stepsPerS = 0.0;
+  double massDrift = 0.0;        // relative to the initial mass
+  double densityDeviation = 0.0; // max |rho / rho0 - 1| over the fluid
+  std::string lastError;
+};
+// The thresholds of the levels: ERROR for a failed run or a last error (output, a refused
+// load); WARN while running below kRateWarnFraction of the asked publish rate, for a density
+// deviation above kDensityWarn (three times the 1% a weakly compressible scene is set up
+// for: its sound speed is ~10 times the fastest flow, method.md 1) or a mass drift above
+// kMassWarn (the masses are constant: any drift is a lost particle); else OK.
+constexpr double kRateWarnFraction = 0.8, kDensityWarn = 0.03, kMassWarn = 1e-9;
+diagnostic_msgs::DiagnosticStatus toDiagnosticStatus(const Health& h, const std::string& nodeName);
 
 }  // namespace droplet_sph
