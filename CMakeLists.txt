@@ -156,6 +156,13 @@ if(DROPLET_SPH_BUILD_TESTS)
       COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/check_rosrun.sh ${CMAKE_CURRENT_SOURCE_DIR}
               ${CMAKE_BINARY_DIR} ${CATKIN_DEVEL_PREFIX} ${CMAKE_BINARY_DIR}/check_rosrun)
     set_tests_properties(ros.rosrun_bags_checkpoint_master_restart_install_space PROPERTIES TIMEOUT 600)
+    # From the shell: a parameter of the wrong type, SIGINT / SIGTERM / a launch shutdown end a
+    # run as a stop, rostopic hz and rosbag under use_sim_time, a replayed /tf_static, rosrun
+    # plot_bag.py.
+    add_test(NAME ros.signals_stop_sim_time_bags_rosrun_plot_bag
+      COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/ros/check_sim_conventions.sh ${CMAKE_CURRENT_SOURCE_DIR}
+              ${CATKIN_DEVEL_PREFIX} ${CMAKE_BINARY_DIR}/check_sim_conventions)
+    set_tests_properties(ros.signals_stop_sim_time_bags_rosrun_plot_bag PROPERTIES TIMEOUT 300)
   endif()
   add_test(NAME unit.cli_blowup_exits_3_and_keeps_output
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/check_blowup.sh $<TARGET_FILE:droplet_sph_run>

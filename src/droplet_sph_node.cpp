@@ -6,9 +6,11 @@
 
 namespace {
 // SIGINT (Ctrl-C, a launch shutdown) and SIGTERM (kill, a launch's escalation) end the run as
-// a stop: ros::requestShutdown only sets a flag, and the node's destructor then records the
-// last state, writes summary.json and unregisters from the master.
-extern "C" void onSignal(int) { ros::requestShutdown(); }
+// a stop: the handler only raises this flag; main then destroys the node while ROS is still
+// up (its destructor records the last state, writes summary.json and logs the stop) and
+// shuts ROS down, which unregisters the node from the master.
+volatile std::sig_atomic_t g_stop = 0;
+extern "C" void onSignal(int) { g_stop = 1; }
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -20,10 +22,11 @@ int main(int argc, char** argv) {
     droplet_sph::DropletSphNode node(nh, pnh);
     ros::AsyncSpinner spinner(2);
     spinner.start();
-    ros::waitForShutdown();
+    while (ros::ok() && !g_stop) ros::WallDuration(0.05).sleep();
   } catch (const std::exception& e) {
     ROS_FATAL("%s: %s", ros::this_node::getName().c_str(), e.what());
     return 2;
   }
+  ros::shutdown();
   return 0;
 }

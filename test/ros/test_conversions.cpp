@@ -121,3 +121,37 @@ TEST(RosConversions, MarkersOutlineTheSolidBodies) {
     EXPECT_EQ(a.markers[k].points.size(), outlines[k - 1].size());
   }
 }
+
+// /diagnostics levels at their thresholds (RosConversions.hpp): each condition alone, just
+// inside and just past its bound.
+TEST(Conversions, DiagnosticLevelsFollowTheStatedThresholds) {
+  using diagnostic_msgs::DiagnosticStatus;
+  Health ok;
+  ok.state = "running", ok.publishRateAsked = 20.0, ok.publishRate = 16.0;  // exactly 0.8 of asked
+  ok.densityDeviation = 0.03, ok.massDrift = 1e-9;
+  const DiagnosticStatus a = toDiagnosticStatus(ok, "/n");
+  EXPECT_EQ(a.level, DiagnosticStatus::OK) << a.message;
+  EXPECT_EQ(a.name, "/n: solver");
+  EXPECT_EQ(a.values.size(), 10u);
+  Health slow = ok;
+  slow.publishRate = 15.9;
+  const DiagnosticStatus b = toDiagnosticStatus(slow, "/n");
+  EXPECT_EQ(b.level, DiagnosticStatus::WARN);
+  EXPECT_NE(b.message.find("publishing at 15.9 Hz of 20 asked"), std::string::npos) << b.message;
+  slow.state = "paused";  // not running: publishing on change is by design
+  EXPECT_EQ(toDiagnosticStatus(slow, "/n").level, DiagnosticStatus::OK);
+  Health dense = ok;
+  dense.densityDeviation = 0.031;
+  EXPECT_EQ(toDiagnosticStatus(dense, "/n").level, DiagnosticStatus::WARN);
+  Health lost = ok;
+  lost.massDrift = -2e-9;
+  EXPECT_EQ(toDiagnosticStatus(lost, "/n").level, DiagnosticStatus::WARN);
+  Health failed = ok;
+  failed.state = "failed", failed.lastError = "blow-up at step 3";
+  const DiagnosticStatus e = toDiagnosticStatus(failed, "/n");
+  EXPECT_EQ(e.level, DiagnosticStatus::ERROR);
+  EXPECT_EQ(e.message, "failed: blow-up at step 3");
+  Health output = ok;
+  output.lastError = "output failed: disk full";  // paused by an output error: ERROR too
+  EXPECT_EQ(toDiagnosticStatus(output, "/n").level, DiagnosticStatus::ERROR);
+}

@@ -2,6 +2,7 @@
 // scenes. Each runs its own scene, and a request to one leaves the other as it was.
 #include <gtest/gtest.h>
 #include <ros/ros.h>
+#include <tf2_ros/transform_listener.h>
 
 #include <cmath>
 #include <map>
@@ -41,6 +42,20 @@ TEST(TwoNodes, EachRunsItsOwnScene) {
   EXPECT_EQ(status["b"].state, "running");
   // default.yaml (relax60 half drop at 0.5/45) and cap_hysteresis.yaml are different scenes.
   EXPECT_NE(status["a"].fluid_particles, status["b"].fluid_particles);
+  // Each in its own frame (the namespace's), so that rviz draws them side by side.
+  EXPECT_EQ(status["a"].header.frame_id, "a/droplet_sph");
+  EXPECT_EQ(status["b"].header.frame_id, "b/droplet_sph");
+}
+
+// ~origin (two_nodes.launch: b 1.5 m beside a): the static transforms from world differ.
+TEST(TwoNodes, TheirFramesSitSideBySideInWorld) {
+  tf2_ros::Buffer buffer;
+  tf2_ros::TransformListener listener(buffer);
+  const auto a = buffer.lookupTransform("world", "a/droplet_sph", ros::Time(0), ros::Duration(10.0));
+  const auto b = buffer.lookupTransform("world", "b/droplet_sph", ros::Time(0), ros::Duration(10.0));
+  EXPECT_EQ(a.transform.translation.x, 0.0);
+  EXPECT_EQ(b.transform.translation.x, 1.5);
+  EXPECT_EQ(b.transform.rotation.w, 1.0);
 }
 
 TEST(TwoNodes, ARequestToOneLeavesTheOther) {
