@@ -100,7 +100,7 @@ if(DROPLET_SPH_WITH_ROS)
           LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION})
   install(DIRECTORY include/droplet_sph/ DESTINATION ${CATKIN_PACKAGE_INCLUDE_DESTINATION})
   install(DIRECTORY launch config DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION})
-  catkin_install_python(PROGRAMS scripts/plot_bag.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+  catkin_install_python(PROGRAMS scripts/plot_bag.py scripts/run_to_rest.py DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
 endif()
 
 # ---------------------------------------------------------------- tests

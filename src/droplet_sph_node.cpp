@@ -1,4 +1,5 @@
 #include <ros/ros.h>
+#include <ros/xmlrpc_manager.h>
 
 #include <csignal>
 
@@ -9,8 +10,14 @@ namespace {
 // a stop: the handler only raises this flag; main then destroys the node while ROS is still
 // up (its destructor records the last state, writes summary.json and logs the stop) and
 // shuts ROS down, which unregisters the node from the master.
+// `rosnode kill` (the master API's shutdown call) takes the same way: without this, roscpp
+// shuts ROS down first and the stop could not be logged.
 volatile std::sig_atomic_t g_stop = 0;
 extern "C" void onSignal(int) { g_stop = 1; }
+void onShutdownRequest(XmlRpc::XmlRpcValue&, XmlRpc::XmlRpcValue& result) {
+  g_stop = 1;
+  result = ros::xmlrpc::responseInt(1, "", 0);
+}
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -18,6 +25,8 @@ int main(int argc, char** argv) {
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);
   ros::NodeHandle nh, pnh("~");
+  ros::XMLRPCManager::instance()->unbind("shutdown");
+  ros::XMLRPCManager::instance()->bind("shutdown", onShutdownRequest);
   try {
     droplet_sph::DropletSphNode node(nh, pnh);
     ros::AsyncSpinner spinner(2);

@@ -134,10 +134,6 @@ std::string xmlEscape(const std::string& s) {
   return out;
 }
 
-std::filesystem::path xdmfPathFor(const std::string& h5Path) {
-  return std::filesystem::path(h5Path).replace_extension(".xdmf");
-}
-
 // A variable-length string keeps the text in the global heap, so a long scene does not
 // run into the 64 KiB object header limit.
 void writeSceneAttribute(hid_t file, const std::string& sceneText, const std::string& error) {
@@ -151,6 +147,10 @@ void writeSceneAttribute(hid_t file, const std::string& sceneText, const std::st
 }
 
 }  // namespace
+
+std::filesystem::path xdmfPathFor(const std::string& h5Path) {
+  return std::filesystem::path(h5Path).replace_extension(".xdmf");
+}
 
 void h5WriteFileAtomic(const std::string& path, const std::string& sceneText, const H5Arrays& data) {
   H5Eset_auto2(H5E_DEFAULT, nullptr, nullptr);

@@ -8,6 +8,7 @@
 #include <omp.h>
 #include <rosgraph_msgs/Clock.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -114,6 +115,7 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   origin_ = originParam(pnh);
   mirrorSymmetry_ = typedParam(pnh, "mirror_symmetry", true);
   outputDir_ = typedParam<std::string>(pnh, "output_dir", "");
+  const std::string dataRoot = typedParam<std::string>(pnh, "data_root", "");
   publishRate_ = typedParam(pnh, "publish_rate", 10.0);
   autostart_ = typedParam(pnh, "autostart", true);
   exitAtEnd_ = typedParam(pnh, "exit_at_end", false);
@@ -143,6 +145,15 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   if (scenePath.empty() == sceneYaml.empty())
     throw std::runtime_error("give exactly one of the parameters ~scene (a path) or ~scene_yaml (inline YAML)");
   scene_ = scenePath.empty() ? loadSceneText(sceneYaml) : loadSceneFile(scenePath);  // SceneError is one line
+  {
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    const fs::path root = !dataRoot.empty() ? fs::path(dataRoot) : !outputDir_.empty() ? fs::path(outputDir_) : fs::current_path();
+    if (dataRoot.empty() && !outputDir_.empty()) fs::create_directories(root, ec);  // the recorder makes it anyway
+    if (!fs::is_directory(root, ec))
+      throw std::runtime_error("parameter ~data_root = '" + root.string() + "': not a folder (service paths are confined to it)");
+    dataRoot_ = fs::canonical(root);
+  }
   // `rosparam get` shows the parameters in force, defaults included.
   pnh.setParam("frame_id", frameId_), pnh.setParam("parent_frame", parentFrame_);
   pnh.setParam("origin", XmlRpc::XmlRpcValue(std::string()));  // replaced below by the list
@@ -156,6 +167,7 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   pnh.setParam("exit_at_end", exitAtEnd_), pnh.setParam("checkpoint_every", checkpointEvery_);
   pnh.setParam("publish_clock", publishClock_), pnh.setParam("clock_rate", clockRate_);
   pnh.setParam("threads", threads_), pnh.setParam("max_cloud_points", maxCloud);
+  pnh.setParam("data_root", dataRoot_.string());
 
   // The solver is built, measured and stepped on one thread, the solver thread: had this
   // thread built it, its OpenMP team would stay beside the solver thread's, libgomp would count
@@ -802,12 +814,14 @@ bool DropletSphNode::onLoadScene(LoadScene::Request& req, LoadScene::Response& r
     return true;
   }
   try {
-    auto scene = std::make_unique<Scene>(req.path.empty() ? loadSceneText(req.yaml) : loadSceneFile(req.path));
+    const std::string path = req.path.empty() ? std::string() : confined(req.path);
+    auto scene = std::make_unique<Scene>(path.empty() ? loadSceneText(req.yaml) : loadSceneFile(path));
     Solver probe(*scene);  // a scene that cannot even start is refused here
     res.message = "loaded scene '" + scene->name + "' (" + std::to_string(probe.particles().nFluid) + " fluid particles)";
     res.message += queueScene(std::move(scene), std::nullopt);  // a fresh start
     res.success = true;
-    pnh_.setParam("scene", req.path.empty() ? std::string() : std::filesystem::absolute(req.path).string());
+    pnh_.setParam("scene", path);
+    pnh_.deleteParam("checkpoint");
     pnh_.setParam("scene_yaml", req.yaml);
   } catch (const std::exception& e) {
     res.message = e.what();
@@ -818,15 +832,16 @@ bool DropletSphNode::onLoadScene(LoadScene::Request& req, LoadScene::Response& r
 bool DropletSphNode::onLoadCheckpoint(LoadCheckpoint::Request& req, LoadCheckpoint::Response& res) {
   res.success = false;
   try {
-    Checkpoint c = readCheckpoint(req.path);
+    const std::string path = confined(req.path);
+    Checkpoint c = readCheckpoint(path);
     Solver probe(c.scene);
     probe.restore(c.state);  // a state that does not fit its scene is refused here
-    res.message = "continuing scene '" + c.scene.name + "' from " + req.path + " at t = " +
+    res.message = "continuing scene '" + c.scene.name + "' from " + path + " at t = " +
                   std::to_string(probe.time()) + ", step " + std::to_string(probe.stepCount());
     res.message += queueScene(std::make_unique<Scene>(std::move(c.scene)), std::move(c.state));
     res.success = true;
     pnh_.setParam("scene", std::string()), pnh_.setParam("scene_yaml", std::string());
-    pnh_.setParam("checkpoint", std::filesystem::absolute(req.path).string());
+    pnh_.setParam("checkpoint", path);
   } catch (const std::exception& e) {
     res.message = e.what();  // each names the file
   }
@@ -847,14 +862,37 @@ bool DropletSphNode::onSaveSnapshot(SaveSnapshot::Request& req, SaveSnapshot::Re
     sceneText = snap_.sceneText;
   }
   try {
-    H5Output out(req.path, sceneText);
+    const std::string path = confined(req.path, true, req.overwrite);
+    if (std::filesystem::path(path).extension() == ".xdmf")
+      throw std::runtime_error("path = '" + req.path + "': give the .h5 name (the .xdmf index is written beside it)");
+    H5Output out(path, sceneText);
     out.writeFrame(frame);
     res.success = true;
-    res.message = "wrote " + req.path + " (t = " + std::to_string(frame.time) + ", " + std::to_string(frame.x.size()) + " particles)";
+    res.message = "wrote " + path + " and " + xdmfPathFor(path).string() + " (t = " + std::to_string(frame.time) + ", " +
+                  std::to_string(frame.x.size()) + " particles)";
   } catch (const std::exception& e) {
     res.message = e.what();
   }
   return true;
+}
+
+std::string DropletSphNode::confined(const std::string& asked, bool write, bool overwrite) const {
+  namespace fs = std::filesystem;
+  if (asked.empty()) throw std::runtime_error("path is empty");
+  const fs::path p = fs::path(asked).is_absolute() ? fs::path(asked) : dataRoot_ / asked;
+  std::error_code ec;
+  const fs::path resolved = fs::weakly_canonical(p, ec);  // .. and every existing symlink resolved
+  if (ec) throw std::runtime_error("path = '" + asked + "': " + ec.message());
+  const auto [rootEnd, at] = std::mismatch(dataRoot_.begin(), dataRoot_.end(), resolved.begin(), resolved.end());
+  if (rootEnd != dataRoot_.end() || at == resolved.end())
+    throw std::runtime_error("path = '" + asked + "' resolves to " + resolved.string() + ", outside ~data_root = " +
+                             dataRoot_.string() + " (service paths are confined to it)");
+  if (write && fs::exists(resolved, ec) && !overwrite)
+    throw std::runtime_error("path = '" + asked + "': " + resolved.string() + " exists (set overwrite: true to replace it)");
+  if (write && fs::exists(xdmfPathFor(resolved.string()), ec) && !overwrite)
+    throw std::runtime_error("path = '" + asked + "': its index " + xdmfPathFor(resolved.string()).string() +
+                             " exists (set overwrite: true to replace it)");
+  return resolved.string();
 }
 
 }  // namespace droplet_sph

@@ -15,6 +15,9 @@ SRC=$1 BUILD=$2 DEVEL=$3 WORK=$4
 END=${END:-0.02}
 rm -rf "$WORK" && mkdir -p "$WORK"
 sed "s/^time: .*/time: {dt: 7e-5, end: $END}/" "$SRC/config/scenes/default.yaml" > "$WORK/short.yaml"
+# The devel-space node runs all through the recordings (a finished node publishes only once a
+# second): a run far longer than the test.
+sed "s/^time: .*/time: {dt: 7e-5, end: 100}/" "$SRC/config/scenes/default.yaml" > "$WORK/long.yaml"
 fail() { echo "check_rosrun: $*"; exit 1; }
 
 # A master of our own on a free port; everything started in a clean environment.
@@ -26,11 +29,12 @@ in_env() {  # SETUP_BASH COMMAND...: run COMMAND with only that setup file sourc
 }
 in_env "$DEVEL/setup.bash" "roscore -p $PORT" > "$WORK/roscore.log" 2>&1 &
 MASTER=$!
-trap 'kill $MASTER 2>/dev/null; wait 2>/dev/null' EXIT
+# On any exit: the nodes started here (their command lines name WORK), the master, its children.
+trap 'pkill -f -- "$WORK/" 2>/dev/null; pkill -f -- "-p $PORT" 2>/dev/null; kill $MASTER 2>/dev/null; wait 2>/dev/null' EXIT
 for _ in $(seq 50); do in_env "$DEVEL/setup.bash" rosparam list > /dev/null 2>&1 && break; sleep 0.2; done
 
 # 1. devel space: rosrun, then the topics as rostopic reads them.
-in_env "$DEVEL/setup.bash" "rosrun droplet_sph droplet_sph_node _scene:=$WORK/short.yaml _exit_at_end:=false" \
+in_env "$DEVEL/setup.bash" "rosrun droplet_sph droplet_sph_node _scene:=$WORK/long.yaml _exit_at_end:=false _data_root:=$WORK" \
   > "$WORK/devel_node.log" 2>&1 &
 NODE=$!
 in_env "$DEVEL/setup.bash" "timeout 30 rostopic echo -n 1 /droplet_sph_node/contact_angle" > "$WORK/angle.txt" \

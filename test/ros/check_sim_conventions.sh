@@ -1,13 +1,14 @@
 #!/usr/bin/env bash
 # The node as a ROS simulator from the shell, under a real master of its own:
 #  1. a private parameter of the wrong type stops the node at start with a one-line error;
-#  2. SIGINT, SIGTERM and a launch shutdown each end a run as a stop: summary.json with
+#  2. SIGINT, SIGTERM, rosnode kill and a launch shutdown each end a run as a stop: summary.json with
 #     status "stopped" at the step reached, and the node gone from the master (a SIGKILLed
 #     node would stay registered);
 #  3. under use_sim_time (the launch file's use_sim_time:=true): rostopic hz sees the topics,
 #     the launch file's recorder stores them at sim time with /tf_static, and the replayed
 #     bag's /tf_static decodes (python3-tf2-msgs) to the node's frame;
-#  4. rosrun droplet_sph plot_bag.py resolves to one executable and draws that bag.
+#  4. rosrun droplet_sph plot_bag.py resolves to one executable and draws that bag;
+#  5. scripts/run_to_rest.py, the rospy client, loads a scene, sets an angle and reads the end.
 #   check_sim_conventions.sh SOURCE_DIR DEVEL_DIR WORK_DIR
 set -euo pipefail
 SRC=$1 DEVEL=$2 WORK=$3
@@ -20,7 +21,8 @@ in_env() {  # COMMAND...: run COMMAND with only the devel space's setup sourced
 }
 in_env "roscore -p $PORT" > "$WORK/roscore.log" 2>&1 &
 MASTER=$!
-trap 'kill $MASTER 2>/dev/null; wait 2>/dev/null' EXIT
+# On any exit: the nodes started here (their command lines name WORK), the master, its children.
+trap 'pkill -f -- "$WORK/" 2>/dev/null; pkill -f -- "-p $PORT" 2>/dev/null; kill $MASTER 2>/dev/null; wait 2>/dev/null' EXIT
 for _ in $(seq 50); do in_env rosparam list > /dev/null 2>&1 && break; sleep 0.2; done
 NODE_BIN=$DEVEL/lib/droplet_sph/droplet_sph_node
 SCENE=$SRC/config/scenes/default.yaml
@@ -57,20 +59,21 @@ check_stopped() {  # DIR WHAT: summary.json says stopped, at a step past 5
   echo "check_sim_conventions: $2 ended the run as a stop at step $steps (summary.json, run.h5 readable)"
 }
 
-# 2. Each signal to a running node.
-for sig in INT TERM; do
+# 2. Each signal to a running node, and rosnode kill.
+for sig in INT TERM NODE_KILL; do
+  what=$([[ $sig == NODE_KILL ]] && echo "rosnode kill" || echo "SIG$sig")
   in_env "$NODE_BIN __name:=stop_$sig _scene:=$SCENE _output_dir:=$WORK/sig$sig" > "$WORK/sig$sig.log" 2>&1 &
   job=$!
-  pid=$(pid_of "droplet_sph_node __name:=stop_$sig") || fail "SIG$sig: no node process"
-  wait_steps /stop_$sig || fail "SIG$sig: the node never stepped: $(tail -3 "$WORK/sig$sig.log")"
-  registered /stop_$sig || fail "SIG$sig: the node is not on the master before the signal"
-  kill -$sig "$pid"
+  pid=$(pid_of "droplet_sph_node __name:=stop_$sig") || fail "$what: no node process"
+  wait_steps /stop_$sig || fail "$what: the node never stepped: $(tail -3 "$WORK/sig$sig.log")"
+  registered /stop_$sig || fail "$what: the node is not on the master before the signal"
+  if [[ $sig == NODE_KILL ]]; then in_env "rosnode kill /stop_$sig" > /dev/null; else kill -$sig "$pid"; fi
   rc=0; wait $job || rc=$?
-  [[ $rc == 0 ]] || fail "SIG$sig: exit code $rc: $(tail -3 "$WORK/sig$sig.log")"
-  check_stopped "$WORK/sig$sig" "SIG$sig"
-  h5ls "$WORK/sig$sig/run.h5/timeseries" > /dev/null || fail "SIG$sig: run.h5 not readable"
-  ! registered /stop_$sig || fail "SIG$sig: the node is still registered on the master"
-  grep -q "stopped at t = " "$WORK/sig$sig.log" || fail "SIG$sig: the stop was not logged: $(tail -3 "$WORK/sig$sig.log")"
+  [[ $rc == 0 ]] || fail "$what: exit code $rc: $(tail -3 "$WORK/sig$sig.log")"
+  check_stopped "$WORK/sig$sig" "$what"
+  h5ls "$WORK/sig$sig/run.h5/timeseries" > /dev/null || fail "$what: run.h5 not readable"
+  ! registered /stop_$sig || fail "$what: the node is still registered on the master"
+  grep -q "stopped at t = " "$WORK/sig$sig.log" || fail "$what: the stop was not logged: $(tail -3 "$WORK/sig$sig.log")"
 done
 
 # 3 + 2. A launch under use_sim_time with a recording, ended by a launch shutdown (SIGINT
@@ -111,3 +114,13 @@ in_env "rosrun droplet_sph plot_bag.py $bag $WORK/sim.png" < /dev/null > "$WORK/
   || fail "rosrun droplet_sph plot_bag.py: $(tail -5 "$WORK/plot.txt")"
 grep -q "plot_bag: $WORK/sim.png" "$WORK/plot.txt" || fail "plot_bag summary: $(cat "$WORK/plot.txt")"
 echo "check_sim_conventions: rosrun droplet_sph plot_bag.py drew the bag"
+
+# 5. The rospy client against a node: the default scene cut to t = 0.05, at 75 degrees.
+sed "s/^time: .*/time: {dt: 7e-5, end: 0.05}/" "$SCENE" > "$WORK/short.yaml"
+in_env "$NODE_BIN __name:=droplet_sph _scene:=$SCENE _data_root:=$WORK" > "$WORK/client_node.log" 2>&1 &
+in_env "timeout 180 rosrun droplet_sph run_to_rest.py --scene $WORK/short.yaml --theta 75 --timeout 120" \
+  < /dev/null > "$WORK/client.txt" 2>&1 || fail "run_to_rest.py: $(tail -3 "$WORK/client.txt")"
+grep -Eq "^run_to_rest: finished at t = 0.05[0-9]*: circle fit [0-9.]+ deg \(theta_D 75\), D/D0 [0-9.]+$" "$WORK/client.txt" \
+  || fail "run_to_rest.py's line: $(cat "$WORK/client.txt")"
+echo "check_sim_conventions: $(cat "$WORK/client.txt")"
+in_env "rosnode kill /droplet_sph" > /dev/null

@@ -215,6 +215,7 @@ TEST(Conventions, CheckpointOnDemandAndSnapshotsNamed) {
   EXPECT_TRUE(waitFor([&] { return status().step == at; }, 10.0)) << status().step;
   SaveSnapshot save;
   save.request.path = std::filesystem::path(path).parent_path() / "snapshot.h5";
+  save.request.overwrite = true;  // an earlier run of this test left one
   ASSERT_TRUE(ros::service::call("/droplet_sph/save_snapshot", save));
   ASSERT_TRUE(save.response.success) << save.response.message;
   load.request.path = save.request.path;
@@ -223,6 +224,54 @@ TEST(Conventions, CheckpointOnDemandAndSnapshotsNamed) {
   EXPECT_NE(load.response.message.find("is a snapshot or run record (frames), not a checkpoint"), std::string::npos)
       << load.response.message;
   EXPECT_EQ(status().step, at);  // the refused load changed nothing
+}
+
+// Paths from the graph stay inside ~data_root (here ~output_dir): .., absolute paths and a
+// symlink leading out are refused, an existing file is replaced only with overwrite.
+TEST(Conventions, ServicePathsStayInsideTheDataRoot) {
+  namespace fs = std::filesystem;
+  std::string root;
+  ASSERT_TRUE(ros::param::get("~output_dir", root));
+  root = fs::canonical(root).string();
+  std::string shown;
+  ASSERT_TRUE(ros::param::get("/droplet_sph/data_root", shown));
+  EXPECT_EQ(shown, root);
+  const fs::path outside = fs::path(root).parent_path() / "outside_data_root";
+  fs::create_directories(outside);
+  std::error_code ec;
+  fs::remove(fs::path(root) / "link", ec);
+  fs::create_directory_symlink(outside, fs::path(root) / "link");
+  auto save = [](const std::string& path, bool overwrite) {
+    SaveSnapshot srv;
+    srv.request.path = path, srv.request.overwrite = overwrite;
+    EXPECT_TRUE(ros::service::call("/droplet_sph/save_snapshot", srv));
+    return srv.response;
+  };
+  for (const std::string& escape : {std::string("../outside_data_root/a.h5"), (outside / "b.h5").string(),
+                                    std::string("link/c.h5"), std::string("sub/../../outside_data_root/d.h5")}) {
+    const auto r = save(escape, true);
+    EXPECT_FALSE(r.success) << escape;
+    EXPECT_NE(r.message.find("outside ~data_root = " + root), std::string::npos) << r.message;
+  }
+  EXPECT_TRUE(fs::is_empty(outside));  // nothing was written out there
+  fs::remove(fs::path(root) / "inside.h5", ec), fs::remove(fs::path(root) / "inside.xdmf", ec);
+  const auto first = save("inside.h5", false);
+  ASSERT_TRUE(first.success) << first.message;
+  EXPECT_EQ(first.message.rfind("wrote " + root + "/inside.h5 and " + root + "/inside.xdmf (t = ", 0), 0u) << first.message;
+  const auto again = save("inside.h5", false);
+  EXPECT_FALSE(again.success);
+  EXPECT_NE(again.message.find("exists (set overwrite: true to replace it)"), std::string::npos) << again.message;
+  EXPECT_TRUE(save("inside.h5", true).success);
+  LoadScene scene;
+  scene.request.path = "../../../../../../../../etc/hostname";
+  ASSERT_TRUE(ros::service::call("/droplet_sph/load_scene", scene));
+  EXPECT_FALSE(scene.response.success);
+  EXPECT_NE(scene.response.message.find("outside ~data_root"), std::string::npos) << scene.response.message;
+  LoadCheckpoint checkpoint;
+  checkpoint.request.path = "link/none.h5";
+  ASSERT_TRUE(ros::service::call("/droplet_sph/load_checkpoint", checkpoint));
+  EXPECT_FALSE(checkpoint.response.success);
+  EXPECT_NE(checkpoint.response.message.find("outside ~data_root"), std::string::npos) << checkpoint.response.message;
 }
 
 // /diagnostics: OK while a healthy run goes, ERROR with the reason once it has blown up.

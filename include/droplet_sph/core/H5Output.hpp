@@ -2,6 +2,7 @@
 // as a root attribute, and an XDMF index so ParaView opens the frames.
 #pragma once
 #include <cstdint>
+#include <filesystem>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -62,6 +63,9 @@ struct H5Arrays {
   std::vector<std::pair<std::string, std::vector<int32_t>>> ints;
 };
 void h5WriteFileAtomic(const std::string& path, const std::string& sceneText, const H5Arrays& data);
+
+// The XDMF index H5Output::writeFrame keeps beside an .h5 (same stem, .xdmf), for ParaView.
+std::filesystem::path xdmfPathFor(const std::string& h5Path);
 
 // Read-back helpers (tests, tools). Throw H5Error on a missing object.
 std::vector<double> h5ReadDoubles(const std::string& file, const std::string& dataset);

@@ -10,6 +10,7 @@
 #include <tf2_ros/static_transform_broadcaster.h>
 
 #include <atomic>
+#include <filesystem>
 #include <functional>
 #include <future>
 #include <memory>
@@ -104,12 +105,18 @@ private:
   // up, the scene's notes (returned as "; note: ..." and logged), the reconfigure fields.
   std::string queueScene(std::unique_ptr<Scene> scene, std::optional<SolverState> state);
   bool onSaveSnapshot(SaveSnapshot::Request& req, SaveSnapshot::Response& res);
+  // A path from a service request (any client on the ROS graph may send one), confined to
+  // ~data_root: a relative path is taken inside it, and the path with .. and symlinks resolved
+  // must lie inside. A file to write must not exist unless `overwrite`. Throws
+  // std::runtime_error with the reason; returns the resolved absolute path.
+  std::string confined(const std::string& asked, bool write = false, bool overwrite = false) const;
 
   // parameters
   std::string frameId_ = "droplet_sph";  // default: <namespace>/droplet_sph
   std::string parentFrame_ = "world";  // a static identity transform parent -> frameId_ ("" none)
   bool mirrorSymmetry_ = true;
   std::string outputDir_;
+  std::filesystem::path dataRoot_;  // ~data_root, resolved (default ~output_dir, else the working folder)
   double publishRate_ = 10.0;
   std::atomic<double> snapPeriodS_{0.1};  // 1 / publishRate_, for the solver thread (live with reconfigure)
   size_t maxCloudPoints_ = 250000;  // ~max_cloud_points: the cloud is decimated above it (0: never)
