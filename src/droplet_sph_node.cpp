@@ -2,6 +2,7 @@
 #include <ros/xmlrpc_manager.h>
 
 #include <csignal>
+#include <cstdio>
 
 #include "droplet_sph/ros/DropletSphNode.hpp"
 
@@ -21,6 +22,8 @@ void onShutdownRequest(XmlRpc::XmlRpcValue&, XmlRpc::XmlRpcValue& result) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Log lines reach a file or pipe as they are written, not when a buffer fills.
+  std::setvbuf(stdout, nullptr, _IOLBF, 0);
   ros::init(argc, argv, "droplet_sph_node", ros::init_options::NoSigintHandler);
   std::signal(SIGINT, onSignal);
   std::signal(SIGTERM, onSignal);

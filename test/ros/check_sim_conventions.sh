@@ -62,11 +62,14 @@ check_stopped() {  # DIR WHAT: summary.json says stopped, at a step past 5
 # 2. Each signal to a running node, and rosnode kill.
 for sig in INT TERM NODE_KILL; do
   what=$([[ $sig == NODE_KILL ]] && echo "rosnode kill" || echo "SIG$sig")
-  in_env "$NODE_BIN __name:=stop_$sig _scene:=$SCENE _output_dir:=$WORK/sig$sig" > "$WORK/sig$sig.log" 2>&1 &
+  in_env "$NODE_BIN __name:=stop_$sig _scene:=$SCENE _output_dir:=$WORK/sig$sig _threads:=1" > "$WORK/sig$sig.log" 2>&1 &
   job=$!
   pid=$(pid_of "droplet_sph_node __name:=stop_$sig") || fail "$what: no node process"
   wait_steps /stop_$sig || fail "$what: the node never stepped: $(tail -3 "$WORK/sig$sig.log")"
   registered /stop_$sig || fail "$what: the node is not on the master before the signal"
+  grep -q "frame 'droplet_sph', 1 threads" "$WORK/sig$sig.log" || fail "~threads 1 not in force: $(head -3 "$WORK/sig$sig.log")"
+  [[ $(in_env "rosparam get /stop_$sig/threads") == 1 ]] || fail "rosparam get ~threads does not show 1"
+  [[ $(in_env "rosparam get /stop_$sig/clock_rate") == 50.0 ]] || fail "rosparam get ~clock_rate does not show the default 50.0"
   if [[ $sig == NODE_KILL ]]; then in_env "rosnode kill /stop_$sig" > /dev/null; else kill -$sig "$pid"; fi
   rc=0; wait $job || rc=$?
   [[ $rc == 0 ]] || fail "$what: exit code $rc: $(tail -3 "$WORK/sig$sig.log")"
