@@ -164,6 +164,9 @@ if(DROPLET_SPH_BUILD_TESTS)
               ${CATKIN_DEVEL_PREFIX} ${CMAKE_BINARY_DIR}/check_sim_conventions)
     set_tests_properties(ros.signals_stop_sim_time_bags_rosrun_plot_bag PROPERTIES TIMEOUT 300)
   endif()
+  add_test(NAME unit.cli_stopped_by_a_signal_writes_its_files
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/check_stop.sh $<TARGET_FILE:droplet_sph_run>
+            ${CMAKE_CURRENT_SOURCE_DIR}/config/scenes/default.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_test_stop)
   add_test(NAME unit.cli_blowup_exits_3_and_keeps_output
     COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/check_blowup.sh $<TARGET_FILE:droplet_sph_run>
             ${CMAKE_CURRENT_SOURCE_DIR}/test/cli/blowup.yaml ${CMAKE_CURRENT_BINARY_DIR}/cli_test_blowup)

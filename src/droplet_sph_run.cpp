@@ -2,12 +2,13 @@
 //                 [--checkpoint-every T]
 // droplet_sph_run --restart CHECKPOINT.h5 --out DIR [--end-time T] [--threads N] [--checkpoint-every T]
 // Batch runner on the ROS-free core. Exit codes: 0 finished, 2 bad input, 3 blow-up,
-// 4 output error.
+// 4 output error, 128 + the signal for a run stopped by SIGINT or SIGTERM (its files written).
 #include <omp.h>
 #include <unistd.h>
 
 #include <chrono>
 #include <cmath>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <optional>
@@ -23,6 +24,10 @@
 using namespace droplet_sph;
 
 namespace {
+
+// SIGINT / SIGTERM: the loop ends after the step in progress and the run is written as stopped.
+volatile std::sig_atomic_t g_signal = 0;
+extern "C" void onSignal(int sig) { g_signal = sig; }
 
 const char* kUsage =
     "usage: droplet_sph_run SCENE.yaml --out DIR [--set key=value ...] [--end-time T] [--threads N]\n"
@@ -192,7 +197,9 @@ int main(int argc, char** argv) {
               << " limit; using the adaptive step " << solver->dt() << "\n";
   try {
     recorder->observe(*solver);
-    while (solver->time() < scene.endTime * (1 - 1e-12) && !recorder->atRest()) {
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+    while (solver->time() < scene.endTime * (1 - 1e-12) && !recorder->atRest() && !g_signal) {
       solver->step();
       recorder->observe(*solver);
       if (checkpoints.due(solver->time())) writeCheckpoint(*solver, checkpointPath);
@@ -207,7 +214,7 @@ int main(int argc, char** argv) {
     progress.update(*solver, true);
     progress.done();
     recorder->recordNow(*solver);
-    recorder->writeSummary(*solver, "finished", "");
+    recorder->writeSummary(*solver, g_signal ? "stopped" : "finished", "");
   } catch (const BlowUpError& e) {
     progress.done();
     std::cerr << "droplet_sph_run: " << e.what() << "\n";
@@ -222,6 +229,11 @@ int main(int argc, char** argv) {
     progress.done();
     std::cerr << "droplet_sph_run: " << e.what() << "\n";
     return 4;
+  }
+  if (g_signal) {
+    std::cerr << "droplet_sph_run: stopped by signal " << g_signal << " at t = " << solver->time() << " (step "
+              << solver->stepCount() << "); wrote " << args.out << "/{run.h5, run.xdmf, summary.json}\n";
+    return 128 + g_signal;
   }
   if (scene.stopsAtRest())
     std::cerr << "droplet_sph_run: " << (recorder->atRest() ? "at rest" : "not at rest by the end time") << " (time.rest)\n";
