@@ -156,7 +156,6 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   }
   // `rosparam get` shows the parameters in force, defaults included.
   pnh.setParam("frame_id", frameId_), pnh.setParam("parent_frame", parentFrame_);
-  pnh.setParam("origin", XmlRpc::XmlRpcValue(std::string()));  // replaced below by the list
   {
     XmlRpc::XmlRpcValue xyz;
     for (int i = 0; i < 3; ++i) xyz[i] = origin_[i];
