@@ -19,7 +19,7 @@ add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 add_compile_options(-fno-math-errno)
 # AVX2 (4 doubles a vector instead of SSE2's 2) where the build machine has it: "auto" (the
 # default) asks the CPU, ON / OFF force it. -mavx2 without -mfma: the compiler fuses no
-# multiply-add, so the results are the same bits as without (issue 16, bench/RESULTS.md).
+# multiply-add, so the results are the same bits as without (bench/RESULTS.md).
 set(DROPLET_SPH_AVX2 auto CACHE STRING "Build for AVX2: auto (when this machine has it), ON, OFF")
 if(DROPLET_SPH_AVX2 STREQUAL "auto")
   include(CheckCXXSourceRuns)
@@ -149,7 +149,7 @@ if(DROPLET_SPH_BUILD_TESTS)
     target_include_directories(ros_conventions_test PRIVATE ${CATKIN_DEVEL_PREFIX}/include)
     target_compile_definitions(ros_conventions_test PRIVATE DROPLET_SPH_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
     add_custom_target(ros_tests_all ALL DEPENDS ros_node_test ros_two_nodes_test ros_conventions_test)
-    # The node from the shell (issue 15): rosrun from the devel space, rostopic, plot_bag,
+    # The node from the shell: rosrun from the devel space, rostopic, plot_bag,
     # rosbag reindex, ~load_checkpoint, a master restart; rosrun and roslaunch from the
     # install space.
     add_test(NAME ros.rosrun_bags_checkpoint_master_restart_install_space

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The range of contact angles the corrected model reaches (issue 13): the relax60 drop's area
+# The range of contact angles the corrected model reaches: the relax60 drop's area
 # (R0 = 0.25, D0 = 0.5, symmetry at x = 0, no-slip wall, mu 0.15) at theta_D = 10 ... 170,
 # one run per angle at DX (default 0.5/30). Angles below 60 start from a cap 15 degrees above
 # the target on the wide domain of config/scenes/hard/cap_small_angle.yaml (1.0 x 0.4, t = 12:

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Convergence study (issue 4; paper figs. 16-19; not run in CI): relax60 with the corrected
+# Convergence study (paper figs. 16-19; not run in CI): relax60 with the corrected
 # model on a no-slip wall at dx = 0.5/45, 0.5/65, 0.5/85, 0.5/105 (or the resolutions
 # given), one thread per run, JOBS runs at a time (bench/sweep.py; RESUME=1 keeps the runs a
 # cut sweep finished). Prints final angle, D/D0 and wall shear

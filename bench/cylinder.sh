@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A drop on a cylinder (issue 14 item 4): config/scenes/cylinder.yaml (a solid circle of
+# A drop on a cylinder: config/scenes/cylinder.yaml (a solid circle of
 # radius 0.2, the relax60 drop's area as the exact 90-degree drop on its top) relaxing to
 # theta_D = 60, 90 and 120 against the exact shape (Analysis exactCylinderCap): bench/solid_drop.sh.
 #   bash bench/cylinder.sh [JOBS] [DX]

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Two phases against the free-surface liquid (gas: none, issue 16 item 1), case by case: the
+# Two phases against the free-surface liquid (gas: none), case by case: the
 # same scene with and without the gas's particles, one thread per run, JOBS at a time
 # (bench/sweep.py; RESUME=1 keeps the runs a cut study finished). Cases: the Laplace drop,
 # the oscillating rod (its period against the inviscid theory of each: with the outer fluid

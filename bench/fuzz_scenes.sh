@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Fuzzes the scene loader (issue 8) with libFuzzer from clang, for SECONDS (default 600) of
+# Fuzzes the scene loader with libFuzzer from clang, for SECONDS (default 600) of
 # wall time, one process: bench/fuzz/fuzz_scene.cpp on the core built with clang and
 # AddressSanitizer + UndefinedBehaviorSanitizer. Seeds: the shipped scenes and the test
 # scenes; dictionary bench/fuzz/scene.dict. Any crash, sanitizer report or non-SceneError

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Hard cases (issue 8; not run in CI, except coarse25 which is also a validation test):
+# Hard cases (not run in CI, except coarse25 which is also a validation test):
 # the scenes of config/scenes/hard/ (15 and 175 degrees, density ratio 1000 with viscosity
 # ratio 100, sessile90 held to t = 50, a coarse 0.5/25 relax60, a drop in a corner, two drops
 # merging) and the high-We glycerin impact (config/scenes/impact_glycerin.yaml, We 93).

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Drop impact (issue 5; paper figs. 10-15; not run in CI):
+# Drop impact (paper figs. 10-15; not run in CI):
 #   - impact_water.yaml at constant theta_D = 50, 70, 90, 100, 110, 130, 145, 160, 175
 #     degrees (paper fig. 14), 100 x 100 particles unless N is given;
 #   - impact_glycerin.yaml with Kistler's law (paper figs. 11, 15).

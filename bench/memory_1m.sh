@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Memory (issue 7, item 4): a one-million-particle two-phase box (laplace.yaml at dx = 1/1000:
+# Memory: a one-million-particle two-phase box (laplace.yaml at dx = 1/1000:
 # 1000 x 1000 fluid particles, periodic, surface tension on) stepped STEPS times (default 20)
 # on all cores; prints the peak memory of the process, the bytes per particle and the time
 # per step (the solver phases of summary.json's time_split_s), from summary.json.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A million particles with the whole model (issue 16 item 4; not in CI): relax60 (two phases,
+# A million particles with the whole model (not in CI): relax60 (two phases,
 # surface tension, the corrected wetting model, a no-slip wall, a symmetry plane) at dx =
 # 0.5/1000, 1,000,000 fluid particles. The CLI steps it STEPS times (default 10) on all cores:
 # peak memory, bytes per particle and the time per step (the solver phases). Then the node

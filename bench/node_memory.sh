@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Memory of a long node run (issue 15 item 7; not in CI): droplet_sph_node on the default
+# Memory of a long node run (not in CI): droplet_sph_node on the default
 # scene under its own master, reset and resumed each time a run finishes, for MINUTES
 # (default 30); the node's resident set size sampled every 30 s to bench/out/node_memory/rss.csv.
 # Prints the first, largest and last RSS and the number of runs.

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# What streaming and recording cost (issue 16 item 2; not in CI): the default scene (or
+# What streaming and recording cost (not in CI): the default scene (or
 # SCENE) to sim time END (default 1) headless (droplet_sph_run --threads THREADS) and as the
 # node under roslaunch with the bag recorder (publish_rate 10 Hz, all node topics, output_dir
 # on), ROUNDS times alternating (default 2), on one machine. Per run: wall time, particle-

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Cassie or Wenzel on micro-pillars (issue 14 item 4): config/scenes/pillars.yaml (pillars of
+# Cassie or Wenzel on micro-pillars: config/scenes/pillars.yaml (pillars of
 # height 0.1 on the floor, material at 120 degrees, a 0.4 x 0.45 block of liquid on their
 # tops, no gravity) at solid fractions f = 1/3 (width 0.05, gap 0.1), 1/2 (0.05, 0.05) and
 # 2/3 (0.1, 0.05), DX (default 0.5/30), to t = END (default 6). One thread per run, JOBS at a

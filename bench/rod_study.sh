@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The oscillating rod (paper 4.1) against viscosity and resolution (issue 13 item 5): the
+# The oscillating rod (paper 4.1) against viscosity and resolution: the
 # quarter drop of config/scenes/rod.yaml at mu = MUS (both phases; default 0.05 0.02 0.01)
 # and N = NS particles per 0.5 (default 30 60 120), plus the same drop modelled whole in the
 # 1 x 1 box at N = 30 (FULL=0 skips it). One thread per run, JOBS at a time (bench/sweep.py;

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# The cost of a solid body (issue 14): config/scenes/tilted_wall.yaml (the drop on a flat solid
+# The cost of a solid body: config/scenes/tilted_wall.yaml (the drop on a flat solid
 # slab) against tilted_wall_floor.yaml (the same drop on the domain floor, no body), both at
 # 0.5/30 for sim time 0.4 (about 1,950 steps) with THREADS threads (default 2), alternating,
 # REPEAT times each (default 3); prints each run's steps, wall time, time per step and

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A drop on a solid body against its exact shape (issue 14 item 4): SCENE (a cap on a body:
+# A drop on a solid body against its exact shape: SCENE (a cap on a body:
 # config/scenes/cylinder.yaml, config/scenes/wedge.yaml) relaxing to each theta_D of ANGLES
 # (line-force closure, no gravity) at DX (default 0.5/30) to sim time END (default 10). One
 # thread per run, JOBS at a time (bench/sweep.py; RESUME=1 keeps the runs a cut sweep

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Speed against error (issue 7; not run in CI). Five cases at three resolutions each, with
+# Speed against error (not run in CI). Five cases at three resolutions each, with
 # two kernel / h choices (quintic h = dx, support 3 dx; Wendland C2 h = 1.3 dx, support 2.6 dx),
-# and a third series, the free-surface liquid (gas: none, quintic h = dx; issue 16) on the
+# and a third series, the free-surface liquid (gas: none, quintic h = dx) on the
 # four cases it can run (three_phase needs the gas):
 #   rod        oscillating drop (rod.yaml), dx = 0.5/20, 0.5/30, 0.5/45: period vs inviscid 0.2945
 #              (without the gas 0.2083: each against its own)

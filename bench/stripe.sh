@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A drop pinned by a hydrophilic stripe (issue 14 item 4): config/scenes/stripe.yaml (a
+# A drop pinned by a hydrophilic stripe: config/scenes/stripe.yaml (a
 # 30-degree stripe of width w = 0.6 on a 110-degree slab, the relax60 drop starting as a
 # 90-degree cap inside it) at DX (default 0.5/30) to t = 10. Gibbs' criterion: a line on an
 # edge holds any angle between 30 and 110, so the drop takes the cap of its own area on the

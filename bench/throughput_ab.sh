@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Throughput of this build against an earlier commit, side by side (issue 16 item 3; not in
+# Throughput of this build against an earlier commit, side by side (not in
 # CI): config/scenes/relax60.yaml (0.5/65, the full two-phase corrected model) to sim time END
 # (default 0.5) with each build, alternating, ROUNDS times (default 3), at 2 threads and at 1.
 # The earlier commit is built core-only (Release) in a git worktree, $TMPDIR/droplet_sph_bench_base_COMMIT

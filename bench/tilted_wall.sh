@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# A drop on a tilted solid plate equals the same drop on the domain floor (issue 14 item 4):
+# A drop on a tilted solid plate equals the same drop on the domain floor:
 # config/scenes/tilted_wall.yaml at rotate_deg 0, 30 and 45 and config/scenes/tilted_wall_floor.yaml,
 # relaxing from 90 to theta_D = 60 (line-force closure, no gravity) at DX (default 0.5/30) to
 # sim time END (default 10). One thread per run, JOBS at a time (bench/sweep.py; RESUME=1

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Reproduces the paper's wetting comparisons (issue 4, item 6; not run in CI):
+# Reproduces the paper's wetting comparisons (not run in CI):
 #   sessile90 and relax60 with the three_phase and corrected models, no-slip and free-slip
 #   bottom walls, at one resolution (default 0.5/65), then plots and a table from run.h5.
 #   bash bench/wetting_compare.sh [DX] [JOBS]

@@ -1,4 +1,4 @@
-# A drop on a cylinder (issue 14): a solid circle (radius 0.2, phase: solid) with the relax60
+# A drop on a cylinder: a solid circle (radius 0.2, phase: solid) with the relax60
 # drop's area (pi 0.25^2 / 2, D0 = 0.5) standing on its top (s = 0.2 pi / 2 from the circle's
 # +x point, counter-clockwise) as the exact 90-degree drop there (Analysis exactCylinderCap),
 # relaxing to theta_D with the line-force closure, no gravity. The exact shape at theta_D is

@@ -1,4 +1,4 @@
-# A drop on micro-pillars (issue 14): a row of solid pillars (width 0.05, gap 0.05, height 0.1,
+# A drop on micro-pillars: a row of solid pillars (width 0.05, gap 0.05, height 0.1,
 # so the solid fraction of the base f = width / (width + gap) = 0.5) on the floor, the
 # pillar material at theta = 120 degrees (line-force closure), a block of liquid (0.4 x 0.45,
 # area 0.18) laid on their tops over 3-4 pillars, no gravity: a round drop would touch one

@@ -1,4 +1,4 @@
-# A drop on a hydrophilic stripe (issue 14): the slab of tilted_wall.yaml, flat, its material
+# A drop on a hydrophilic stripe: the slab of tilted_wall.yaml, flat, its material
 # at 110 degrees (theta_deg of the body) with a stripe at 30 degrees on its top face
 # (segments: s = 1.32 to 1.92 of the box's surface coordinate, x = 0.4 to 1.0, width w = 0.6).
 # The relax60 drop (area pi 0.25^2 / 2) starts as a 90-degree cap (base 0.5) inside it,

@@ -1,4 +1,4 @@
-# A drop on a tilted plate (issue 14): a solid slab (a 1.0 x 0.12 box, phase: solid) turned
+# A drop on a tilted plate: a solid slab (a 1.0 x 0.12 box, phase: solid) turned
 # by rotate_deg about the middle of its top face, (0.7, 0.62), with the relax60 drop (area
 # pi 0.25^2 / 2, D0 = 0.5) as a 90-degree cap on that face (s = 1.0 + 0.12 + 0.5 = 1.62 from
 # the box's min corner, counter-clockwise), relaxing to theta_D = 60 with the line-force

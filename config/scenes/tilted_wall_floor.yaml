@@ -1,4 +1,4 @@
-# The reference of tilted_wall.yaml (issue 14): the same drop, domain and closure, standing on
+# The reference of tilted_wall.yaml: the same drop, domain and closure, standing on
 # the domain's floor (a no-slip side) instead of a solid slab.
 name: tilted_wall_floor
 domain: {xmin: 0, xmax: 1.4, ymin: 0, ymax: 1.4}

@@ -1,4 +1,4 @@
-# A drop in a 60-degree wedge (issue 14): a solid polygon with a V notch (apex at (0.8, 0.25),
+# A drop in a 60-degree wedge: a solid polygon with a V notch (apex at (0.8, 0.25),
 # its faces 30 degrees either side of the vertical), the relax60 drop's area (pi 0.25^2 / 2,
 # D0 = 0.5) placed in the notch as the exact 90-degree drop there (Analysis exactWedgeCap,
 # `at: 0` is the apex, the polygon's first vertex), relaxing to theta_D with the line-force

@@ -248,7 +248,7 @@ PhaseProps readPhase(MapReader& r, int phase) {
   return p;
 }
 
-// A cap in a wedge (issue 14): `at` on a vertex of a solid polygon where the fluid's side is
+// A cap in a wedge: `at` on a vertex of a solid polygon where the fluid's side is
 // narrower than 180 degrees; the exact drop there (exactWedgeCap). False if `at` is no vertex.
 bool readWedgeCap(const Scene& s, MapReader& r, Body& b, const SurfacePiece& piece, double at) {
   const std::vector<Vec2>& v = piece.vertices();
@@ -346,7 +346,7 @@ void readCap(const Scene& s, MapReader& r, Body& b) {
          "the cap's base half-width " + num(R * std::sin(t)) + " must be at least 2 dx = " + num(2 * s.dx));
 }
 
-// A body with phase: solid (issue 14): a polygon (vertices counter-clockwise), a box or a
+// A body with `phase: solid`: a polygon (vertices counter-clockwise), a box or a
 // circle, inside the domain and a kernel support away from its periodic and symmetry sides
 // (their images carry no wall particles), no feature under 2 dx.
 std::vector<Solid> readSolid(const Scene& s, MapReader& r, const std::string& shape, const std::string& key) {

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Checkpoint/restart is bit-identical (issue 8): run A uninterrupted; run B with periodic
+# Checkpoint/restart is bit-identical: run A uninterrupted; run B with periodic
 # checkpoints, killed with SIGKILL once its first checkpoint exists; run C restarted from
 # that checkpoint (with another thread count). The final frames of A and C must be equal
 # to the last bit, field by field. By default the scene is the coarse water impact under

@@ -46,7 +46,7 @@ TEST(Caps, CornerAt60MatchesQuadrature) {
   EXPECT_TRUE(std::isnan(exactCornerCap(0.1, 40 * kRad).radius));
 }
 
-// The drop on a cylinder (issue 14, config/scenes/cylinder.yaml): as the cylinder grows it
+// The drop on a cylinder (config/scenes/cylinder.yaml): as the cylinder grows it
 // becomes the flat cap; at any size the shape's area, counted independently on a fine grid
 // (the drop's disc outside the solid's; 2000^2 cells of the drop's bounding box, error ~1e-4),
 // is the one asked for, and the circles meet at theta (the law of cosines, round-off).
@@ -73,7 +73,7 @@ TEST(Caps, CylinderCapTendsToTheFlatOneAndHoldsItsArea) {
   }
 }
 
-// The drop in a wedge (issue 14, config/scenes/wedge.yaml): as phi opens to 180 it is the flat
+// The drop in a wedge (config/scenes/wedge.yaml): as phi opens to 180 it is the flat
 // cap and at theta = 90 - phi / 2 the triangle under a straight surface (closed forms, round-
 // off; the flat limit at phi = 180 - 1e-7 degrees, a 1e-9 relative change); at phi = 90 (the
 // domain corner) the disc of radius R centred -R cos theta from both walls, cut by them, holds

@@ -15,7 +15,7 @@ constexpr double kRad = kPi / 180.0;
 }
 
 TEST(DynamicAngle, HoffmanInverseRoundTrip) {
-  // Issue 5: f_H(f_H^-1(theta)) = theta for 1..179 degrees to 1e-9 rad. The bisection stops
+  // f_H(f_H^-1(theta)) = theta for 1..179 degrees to 1e-9 rad. The bisection stops
   // at 1e-13 in log x; f_H's slope in log x is at most ~1 rad, so ~1e-13 rad is expected.
   for (int deg = 1; deg <= 179; ++deg) {
     const double theta = deg * kRad;

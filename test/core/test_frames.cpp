@@ -1,5 +1,5 @@
 // The frames the recorder and the node take of a run: every particle, or for display a
-// decimated subset (the node's ~max_cloud_points, issue 16).
+// decimated subset (the node's ~max_cloud_points).
 #include <gtest/gtest.h>
 
 #include "droplet_sph/core/Recorder.hpp"

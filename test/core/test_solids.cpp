@@ -1,4 +1,4 @@
-// Solid bodies (issue 14): scene keys and their errors, the wall particles the solver makes
+// Solid bodies: scene keys and their errors, the wall particles the solver makes
 // from a solid's surface, and contact lines found along it (arc length), a closed surface's
 // base across s = 0 included.
 #include <gtest/gtest.h>
@@ -202,7 +202,7 @@ TEST(Solids, BaseOnAClosedSurfaceWrapsAroundSEqualsZero) {
   EXPECT_NEAR(hi - lo, L - 0.2, 1e-12);
 }
 
-// A body's own wettability (issue 14 item 3): each contact line takes the angle of the
+// A body's own wettability: each contact line takes the angle of the
 // surface under it, here a 30-degree stripe on a 110-degree slab (config/scenes/stripe.yaml's
 // layout), and bad segments are refused.
 TEST(Solids, EachLineTakesTheAngleOfTheSurfaceUnderIt) {
@@ -236,7 +236,7 @@ TEST(Solids, EachLineTakesTheAngleOfTheSurfaceUnderIt) {
   EXPECT_NE(msg.find("bodies.0: a body's own theta_deg or segments need"), std::string::npos) << msg;
 }
 
-// A pillars row (issue 14): one box solid per pillar on the floor, the row's keys shared.
+// A pillars row: one box solid per pillar on the floor, the row's keys shared.
 TEST(Solids, PillarsRowStandsOnTheFloor) {
   const std::string row = "{shape: pillars, phase: solid, width: 0.1, gap: 0.1, height: 0.1, from: 0.1, to: 0.9, theta_deg: 120}";
   std::string text = slabWith(row);

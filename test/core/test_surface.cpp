@@ -1,4 +1,4 @@
-// The solid-surface abstraction (Surface.hpp; issue 14): distances, closest points, normals
+// The solid-surface abstraction (Surface.hpp): distances, closest points, normals
 // and surface coordinates of polygons and circles, and the wall particles they make.
 #include <gtest/gtest.h>
 

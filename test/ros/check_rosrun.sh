@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# rosrun and roslaunch as a user types them, under a real master (issue 15 item 1):
+# rosrun and roslaunch as a user types them, under a real master:
 #  1. from the devel space: rosrun droplet_sph droplet_sph_node, its topics decoded by
 #     rostopic (the PointCloud2 too: python3-sensor-msgs), a rosbag of it drawn by
 #     scripts/plot_bag.py, a recording cut by SIGKILL recovered by rosbag reindex,
@@ -43,7 +43,7 @@ grep -q "theta_d_deg: 59.99" "$WORK/angle.txt" || fail "contact_angle without th
 in_env "$DEVEL/setup.bash" "timeout 30 rostopic echo -n 1 --noarr /droplet_sph_node/particles" > "$WORK/cloud.txt" 2>&1 \
   || fail "rostopic echo of the PointCloud2 failed: $(tail -3 "$WORK/cloud.txt")"
 grep -q "point_step: 36" "$WORK/cloud.txt" || fail "PointCloud2 not decoded: $(head -20 "$WORK/cloud.txt")"
-# A recording of the running node, drawn by scripts/plot_bag.py (issue 15 item 4).
+# A recording of the running node, drawn by scripts/plot_bag.py.
 in_env "$DEVEL/setup.bash" "rosbag record --duration=3 -O $WORK/run.bag /droplet_sph_node/contact_angle /droplet_sph_node/spread_factor /droplet_sph_node/status" \
   > "$WORK/record.log" 2>&1 || fail "rosbag record failed: $(tail -3 "$WORK/record.log")"
 /usr/bin/python3 "$SRC/scripts/plot_bag.py" "$WORK/run.bag" "$WORK/run.png" > "$WORK/plot.txt" 2>&1 \
@@ -67,7 +67,7 @@ in_env "$DEVEL/setup.bash" "rosbag reindex $WORK/run_killed.bag.active" > "$WORK
   || fail "plot_bag of the reindexed bag failed: $(tail -3 "$WORK/plot_killed.txt")"
 grep -q "): [1-9][0-9]* contact_angle" "$WORK/plot_killed.txt" || fail "reindexed bag: $(cat "$WORK/plot_killed.txt")"
 echo "check_rosrun: a recording killed by SIGKILL was recovered by rosbag reindex ($(grep -o '[0-9]* contact_angle' "$WORK/plot_killed.txt") messages)"
-# ~load_checkpoint continues a CLI checkpoint bit-identically (issue 15 item 7): the CLI runs
+# ~load_checkpoint continues a CLI checkpoint bit-identically: the CLI runs
 # 50 steps of the default scene (fixed dt), checkpointing every 20; the node, paused, loads
 # the step-40 checkpoint, takes 10 steps and saves a snapshot, which must equal the CLI's
 # step-50 frame to the last bit.

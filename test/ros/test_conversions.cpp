@@ -98,7 +98,7 @@ TEST(RosConversions, MarkersShowTheFitTangentsAndBase) {
   }
 }
 
-// Solid bodies are outlined in rviz (issue 14) even with no drop on a wall: a box as its four
+// Solid bodies are outlined in rviz even with no drop on a wall: a box as its four
 // corners closed, a circle as 96 chords whose ends lie on it (round-off).
 TEST(RosConversions, MarkersOutlineTheSolidBodies) {
   Scene scene;

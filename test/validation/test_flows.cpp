@@ -1,5 +1,5 @@
 // Flows with exact solutions: hydrostatic pressure, Poiseuille flow, and layered
-// two-fluid Poiseuille flow with a viscosity ratio (method.md 1; issue 2).
+// two-fluid Poiseuille flow with a viscosity ratio (method.md 1).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -49,7 +49,7 @@ time: {dt: adaptive, end: 1}
   }
   std::cout << "hydrostatic: max relative error of p(depth) " << maxRelErr
             << ", KE " << measure(s).kineticEnergyLiquid << "\n";
-  EXPECT_LT(maxRelErr, 0.02);  // issue 2: within 2% of rho g d
+  EXPECT_LT(maxRelErr, 0.02);  // goal: within 2% of rho g d
 }
 
 // Relative L2 error of the x velocity of every fluid particle against u_exact(y).
@@ -93,7 +93,7 @@ time: {dt: adaptive, end: 1}
     for (size_t i = 0; i < ps.nFluid; ++i) maxVy = std::max(maxVy, std::abs(ps.v[i].y()));
     const double l2 = velocityL2Error(ps, [&](double y) { return poiseuille(y, s.time(), 8.0, 1.0, 1.0); });
     std::cout << "poiseuille t = " << s.time() << ": L2 error " << l2 << ", max |v_y| " << maxVy << "\n";
-    EXPECT_LT(l2, 0.03);     // issue 2: L2 error < 3% at a modest resolution (20 across)
+    EXPECT_LT(l2, 0.03);     // goal: L2 error < 3% at a modest resolution (20 across)
     EXPECT_LT(maxVy, 0.01);  // the flow stays parallel: cross flow below 1% of u_max = 1
   }
 }

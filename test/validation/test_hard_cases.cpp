@@ -1,4 +1,4 @@
-// Hard cases (issue 8) that are cheap enough for CI; the rest run in bench/hard_cases.sh
+// Hard cases that are cheap enough for CI; the rest run in bench/hard_cases.sh
 // (results in bench/RESULTS.md). Each must stay finite and inside the walls, keep its mass,
 // and reach the exact equilibrium within the stated tolerance.
 #include <gtest/gtest.h>

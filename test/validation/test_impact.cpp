@@ -36,7 +36,7 @@ ImpactRun impact(Overrides o, double end) {
 }  // namespace
 
 TEST(Impact, MaxSpreadFallsWithTheContactAngle) {
-  // Issue 5: impacts at 90 and 160 degrees run to their maximum spread without blowing up,
+  // Impacts at 90 and 160 degrees run to their maximum spread without blowing up,
   // and the maximum falls as the angle rises over {50, 90, 160} (eq. 15: 2.51 / 2.31 / 1.99
   // and 4.37 / 3.63 / 2.63 on its two branches, steps far above the 2 dx / D0 = 0.09 quantum
   // of a spread measured from particle positions). Measured at this resolution with the
@@ -69,7 +69,7 @@ TEST(Impact, MaxSpreadFallsWithTheContactAngle) {
 }
 
 TEST(Impact, KistlerRaisesThetaDWhileTheLineAdvances) {
-  // Issue 5: while the line advances, Kistler's law gives theta_D = f_H(Ca + f_H^-1(theta_e))
+  // While the line advances, Kistler's law gives theta_D = f_H(Ca + f_H^-1(theta_e))
   // > theta_e; at rest or receding, theta_e. The water impact spreads at ~1 m/s (Ca ~ 0.016,
   // theta_D ~ 100 degrees around theta_e = 90). The applied theta_D is checked against eq. 16
   // evaluated on a speed measured here, independently of the solver's filter: the

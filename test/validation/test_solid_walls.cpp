@@ -1,4 +1,4 @@
-// Solid bodies against the domain's own walls (issue 14): the same drop on a tilted solid
+// Solid bodies against the domain's own walls: the same drop on a tilted solid
 // plate and on the domain floor, at 0.5/30 so that it fits in CI; the study is
 // bench/tilted_wall.sh (bench/RESULTS.md, walls of any shape).
 #include <gtest/gtest.h>
@@ -61,7 +61,7 @@ TEST(SolidWalls, DropInA60DegreeWedgeTakesTheExactShape) {
   // drop. Measured (2026-12-17, commit 0791db1): 30: wetted -0.61%, height -1.35%, pressure
   // jump -1.929 against -1.886 (+2.3%); 120: wetted +0.75%, height -0.55%, jump 4.452
   // against 4.459 (-0.1%).
-  // Tolerances: the wetted length 2% (the goal the issue sets for the cylinder), the height
+  // Tolerances: the wetted length 2% (the goal set for the cylinder), the height
   // 2.5% and the jump 5% (the coarse resolution's measured error with room for the thread
   // count's round-off). The jump's sign checks that the meniscus is read as one (the liquid
   // outside its fitted circle); the study at 0.5/30 is bench/wedge.sh.

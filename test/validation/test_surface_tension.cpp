@@ -23,8 +23,8 @@ TEST(SurfaceTension, LaplaceJumpDensityRatio1) {
             << "), spurious Ca " << m["spurious_capillary_number"] << ", interface particles "
             << m["interface_particles"] << " of " << s->particles().nFluid << "\n";
   EXPECT_DOUBLE_EQ(m["pressure_jump_exact"], 4.0);
-  EXPECT_LT(std::abs(err), 0.05);                     // issue 3: within 5% at ratio 1
-  EXPECT_LT(m["spurious_capillary_number"], 1e-3);    // issue 3: below 1e-3 after settling
+  EXPECT_LT(std::abs(err), 0.05);                     // goal: within 5% at ratio 1
+  EXPECT_LT(m["spurious_capillary_number"], 1e-3);    // goal: below 1e-3 after settling
   EXPECT_LT(m["interface_particles"], 0.3 * s->particles().nFluid);  // the rest skip the work
 }
 
@@ -34,7 +34,7 @@ TEST(SurfaceTension, LaplaceJumpDensityRatio1000) {
   std::cout << "laplace ratio 1000 dx 1/40: jump " << m["pressure_jump"] << " (error " << err
             << "), spurious Ca (all) " << m["spurious_capillary_number"] << ", (liquid) "
             << m["spurious_capillary_number_liquid"] << "\n";
-  EXPECT_LT(std::abs(err), 0.10);  // issue 3: within 10% at ratio 1000
+  EXPECT_LT(std::abs(err), 0.10);  // goal: within 10% at ratio 1000
 }
 
 TEST(SurfaceTension, LaplaceErrorFallsAtEachRefinement) {
@@ -127,7 +127,7 @@ TEST(SurfaceTension, OscillatingRodPeriod) {
   EXPECT_GT(m["amplitude"], 0.004);  // the drop was really set oscillating (paper: 0.012)
 }
 
-// Issue 13 item 5: the same drop modelled whole (no symmetry planes, the whole 1 x 1 box)
+// The same drop modelled whole (no symmetry planes, the whole 1 x 1 box)
 // must oscillate like the quarter. Its centre of mass does not move, so the analysis reads the
 // interface (the liquid's quadrupole moment); before, it reported the centre-of-mass noise
 // (period 0.19, a negative damping rate).

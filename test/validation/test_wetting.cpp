@@ -48,15 +48,15 @@ TEST(Wetting, CorrectedRelax60ReachesTheExactCap) {
   // within 2 degrees of the circle fit (a straight line through the window read 8 degrees low).
   EXPECT_NEAR(r.m.at("contact_angle_local_deg"), r.m.at("contact_angle_fit_deg"), 2.0);
   EXPECT_NEAR(r.m.at("spread_factor_exact"), 1.3850, 0.01);  // the lattice area is ~0.5% off pi R^2/2
-  EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 60.0, 3.0);   // issue 4: within 3 degrees
-  EXPECT_NEAR(r.m.at("spread_factor") / r.m.at("spread_factor_exact"), 1.0, 0.03);  // issue 4: within 3%
+  EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 60.0, 3.0);   // goal: within 3 degrees
+  EXPECT_NEAR(r.m.at("spread_factor") / r.m.at("spread_factor_exact"), 1.0, 0.03);  // goal: within 3%
   expectClean(r);
 }
 
 TEST(Wetting, ThreePhaseRelax60LeavesNinetyTowardYoungAngle) {
   const WetRun r = run("relax60.yaml", {{"wetting.model", "three_phase"}});
   EXPECT_NEAR(r.m.at("contact_angle_fit_deg_exact"), 60.0, 1e-9);  // Young: cos = (1 - 0.5) / 1
-  // Issue 4 asked for 60 within 6 degrees; this baseline settles at 69.4 with the Hu-Adams
+  // The goal was 60 within 6 degrees; this baseline settles at 69.4 with the Hu-Adams
   // tensor, 69.1 with Lafaurie's (a public LAMMPS-based Hu-Adams code settles at 65-68). The
   // bound holds what is measured with 2.5 degrees of room and proves the drop left 90 toward 60.
   EXPECT_NEAR(r.m.at("contact_angle_fit_deg"), 60.0, 12.0);
@@ -72,10 +72,10 @@ TEST(Wetting, Sessile90StaysAt90WithLowerWallShear) {
   const WetRun corrected = run("sessile90.yaml", base);
   const WetRun smooth = run("sessile90.yaml", colour);
   const WetRun hu = run("sessile90.yaml", three);
-  EXPECT_NEAR(corrected.m.at("contact_angle_fit_deg"), 90.0, 2.0);  // issue 4: within 2 degrees
+  EXPECT_NEAR(corrected.m.at("contact_angle_fit_deg"), 90.0, 2.0);  // goal: within 2 degrees
   EXPECT_NEAR(smooth.m.at("contact_angle_fit_deg"), 90.0, 2.0);
   EXPECT_NEAR(corrected.m.at("spread_factor"), 1.0, 0.03);
-  // Issue 4 asked for a wall shear 10x below the three-phase model's (paper: 160x). Measured
+  // The goal was a wall shear 10x below the three-phase model's (paper: 160x). Measured
   // at 0.5/45, t = 1, with eq12 and the Hu-Adams tensor: three-phase 5.06, corrected with
   // walls carrying the extended profile's stress ("colour") 2.41, with the mirrored wall
   // traction 5.16; with the defaults since 2026-12-20 (line force, whose wall stress is colour,
@@ -96,7 +96,7 @@ TEST(Wetting, CorrectedReaches120AndThreePhaseLeavesNinetyTowardIt) {
   const WetRun t = run("relax60.yaml", three);
   EXPECT_NEAR(t.m.at("contact_angle_fit_deg_exact"), 120.0, 1e-9);
   EXPECT_NEAR(c.m.at("spread_factor_exact"), 0.6827, 0.01);
-  EXPECT_NEAR(c.m.at("spread_factor") / c.m.at("spread_factor_exact"), 1.0, 0.04);  // issue 4: 4%
+  EXPECT_NEAR(c.m.at("spread_factor") / c.m.at("spread_factor_exact"), 1.0, 0.04);  // goal: 4%
   EXPECT_NEAR(c.m.at("contact_angle_fit_deg"), 120.0, 3.0);
   // The three-phase baseline falls short of its Young angle: measured 107.2 with the Hu-Adams
   // tensor, 108.7 with Lafaurie's (the corrected model: 118.2, D/D0 +2.1%) (the LAMMPS-based

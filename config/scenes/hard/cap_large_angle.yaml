@@ -1,4 +1,4 @@
-# Large contact angles from their own exact cap (issue 13): the relax60 drop's area
+# Large contact angles from their own exact cap: the relax60 drop's area
 # (pi 0.25^2 / 2, D0 = 0.5) as a half cap at x = 0 (symmetry) on a no-slip floor at theta_deg
 # of the body, held at wetting.theta_deg. With both equal the case asks whether the closure
 # keeps the exact equilibrium (bench/angle_range.sh START=exact); the 0.5 x 0.5 domain leaves

@@ -1,4 +1,4 @@
-# Small contact angles (issue 13): the relax60 drop's area (pi 0.25^2 / 2, D0 = 0.5) as a
+# Small contact angles: the relax60 drop's area (pi 0.25^2 / 2, D0 = 0.5) as a
 # half cap at x = 0 (symmetry) on a no-slip floor, starting at theta_deg of the body and
 # relaxing to wetting.theta_deg. A small-angle wedge spreads slowly (the viscous resistance of
 # a wedge grows as 1/theta: Cox-Voinov), so bench/angle_range.sh starts each angle below 60

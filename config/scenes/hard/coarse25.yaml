@@ -1,4 +1,4 @@
-# Hard case (issue 8): relax60 (corrected, 60 degrees, no-slip, the paper's dt = 7e-5) at
+# Hard case: relax60 (corrected, 60 degrees, no-slip, the paper's dt = 7e-5) at
 # dx = 0.5/25: 12.5 particles per drop radius, 491 in the half drop. Exact cap as relax60.
 name: hard_coarse25
 domain: {xmin: 0, xmax: 0.5, ymin: 0, ymax: 0.5}

@@ -1,4 +1,4 @@
-# Hard case (issue 8): a drop in the corner of two no-slip walls (bottom and right), 60
+# Hard case: a drop in the corner of two no-slip walls (bottom and right), 60
 # degrees on both, no symmetry plane: the quarter disc R0 = 0.25 centred on the corner
 # (0.5, 0). Its exact equilibrium is the arc meeting both walls at 60 degrees: a circle of
 # radius 0.7893 centred on the corner's diagonal 0.3947 outside each wall, wetting

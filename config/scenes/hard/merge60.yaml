@@ -1,4 +1,4 @@
-# Hard case (issue 8): two drops merging on a 60-degree wall. A half drop R = 0.15 at x = 0
+# Hard case: two drops merging on a 60-degree wall. A half drop R = 0.15 at x = 0
 # (symmetry plane) and a drop R = 0.15 at x = 0.32, 0.02 apart: alone each would spread to a
 # base half-width of 0.208, so they touch while spreading and coalesce. The merged drop holds
 # the (mirrored) area 3 pi 0.15^2 / 2 = 0.106: exact cap radius 0.4155, base half-width

@@ -1,4 +1,4 @@
-# Hard case (issue 8): relax60 (corrected, 60 degrees, no-slip) with a gas 1000 times
+# Hard case: relax60 (corrected, 60 degrees, no-slip) with a gas 1000 times
 # lighter and 100 times less viscous than the liquid (rho 1 / 0.001, mu 0.15 / 0.0015).
 # One background pressure for both phases (P0 = 400/7, the liquid's c0 = 20), so the gas
 # sound speed is sqrt(1.4 P0 / 0.001) = 283; the capillary limit on the light gas then sets

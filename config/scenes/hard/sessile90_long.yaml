@@ -1,4 +1,4 @@
-# Hard case (issue 8): the stationary 90-degree half drop (sessile90, corrected model) held
+# Hard case: the stationary 90-degree half drop (sessile90, corrected model) held
 # for t = 50 (25 times sessile90's end, about 1000 viscous times mu R / alpha) at dx = 0.5/35
 # with the adaptive step: the angle, the spread and the mass must not drift.
 name: hard_sessile90_long

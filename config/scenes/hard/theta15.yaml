@@ -1,4 +1,4 @@
-# Hard case (issue 8): the half drop of relax60 (R = 0.25 at x = 0, symmetry) switched to a
+# Hard case: the half drop of relax60 (R = 0.25 at x = 0, symmetry) switched to a
 # 15-degree wall. The exact cap spreads to a base half-width of 0.747 and a height of 0.098
 # (D/D0 = 2.9863, method.md 5), so the domain is 1.0 wide (base + more than the kernel
 # support) and 0.4 high. dx = 0.5/45: the film is 9 particles thick at equilibrium.

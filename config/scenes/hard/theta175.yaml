@@ -1,4 +1,4 @@
-# Hard case (issue 8): the half drop of relax60 switched to a 175-degree wall: the exact cap
+# Hard case: the half drop of relax60 switched to a 175-degree wall: the exact cap
 # is almost a full circle (R = 0.1768) standing on a base of half-width 0.0154 = 1.4 dx
 # (D/D0 = 0.0616, method.md 5). The drop may roll or lift off; the test is that it stays
 # finite, inside the domain and conserves mass, and how close it gets to the cap.

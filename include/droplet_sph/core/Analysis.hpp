@@ -75,14 +75,14 @@ std::string capBaseNote(const Scene& scene);
 // theta > 45 degrees (the arc bulges out of the corner); NaN fields below, where the surface
 // is a concave meniscus filling the corner (Concus-Finn).
 Cap exactCornerCap(double area, double theta);
-// On a circular solid of radius Rs (a fibre, a cylinder; issue 14): the drop's circle
+// On a circular solid of radius Rs (a fibre, a cylinder): the drop's circle
 // (radius R, centre d from the solid's) meets it at theta inside the liquid, so
 // d^2 = Rs^2 + R^2 - 2 R Rs cos theta, and the liquid is the part of the drop's disc outside
 // the solid: A = pi R^2 - lens(R, Rs, d), R found by bisection. Wetted: the arc 2 Rs phi,
 // cos phi = (Rs^2 + d^2 - R^2) / (2 Rs d); height above the solid d + R - Rs. The flat cap as
 // Rs grows.
 Cap exactCylinderCap(double area, double solidRadius, double theta);
-// In a wedge of opening phi (a solid's reflex vertex, issue 14) with theta on both faces: by
+// In a wedge of opening phi (a solid's reflex vertex) with theta on both faces: by
 // symmetry the surface is an arc across the wedge, meeting each face L from the apex. With
 // a = phi / 2 and the arc's half-angle psi = theta + a - 90 degrees (> 0 bulging out, < 0 a
 // concave meniscus, 0 straight), the liquid is the triangle under the chord plus the signed

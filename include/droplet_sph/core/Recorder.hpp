@@ -16,7 +16,7 @@ namespace droplet_sph {
 
 // The fluid and wall particles of the current state (ghosts left out). With maxPoints > 0 and
 // more particles than that, every k-th (k = ceil(n / maxPoints); the fluid is kept sorted by
-// cell, so the subset covers the domain evenly): a decimated view for display (issue 16).
+// cell, so the subset covers the domain evenly): a decimated view for display.
 Frame makeFrame(const Solver& solver, size_t maxPoints = 0);
 
 // Times k * interval (k = 0, 1, ...) for periodic output: due(t) is true once t has reached

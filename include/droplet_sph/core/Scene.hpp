@@ -78,13 +78,13 @@ struct Body {
   }
 };
 
-// A solid body in the domain (`phase: solid`, issue 14): a wall beside the domain's sides,
+// A solid body in the domain (`phase: solid`): a wall beside the domain's sides,
 // filled with wall particles in layers that follow its surface (SurfacePiece::wallParticles).
 struct Solid {
   std::string key;  // "bodies.N": its place in the scene file, for messages
   SurfacePiece surface;
   bool noSlip = true;
-  // Its wettability (issue 14 item 3; with the static angle law): theta_deg for the whole
+  // Its wettability (with the static angle law): theta_deg for the whole
   // body, segments [from, to) of its surface coordinate for parts of it (a stripe); where
   // neither says, wetting.theta_deg.
   struct Segment {

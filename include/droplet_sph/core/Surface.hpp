@@ -1,5 +1,5 @@
 // The solid-surface abstraction walls of any shape enter through (design.md, "Walls of any
-// shape"; issue 14): one connected piece of a solid's surface, a closed polygon (a wedge,
+// shape"): one connected piece of a solid's surface, a closed polygon (a wedge,
 // a box, a pillar), a circle (a fibre, a cylinder), with the solid inside, or a half-plane
 // (a domain side, the solid behind its line). It answers
 // what every wall treatment needs at a point: the signed distance (positive in the fluid),

@@ -29,7 +29,7 @@ sensor_msgs::PointCloud2 toPointCloud2(const Frame& frame, const std::string& fr
 // Back to a frame (float32 precision; id and time are not carried; mirror images left out).
 Frame fromPointCloud2(const sensor_msgs::PointCloud2& cloud);
 
-// Each solid body's surface as a closed line for rviz (issue 14): a polygon's vertices with
+// Each solid body's surface as a closed line for rviz: a polygon's vertices with
 // the first repeated, a circle as 96 chords.
 std::vector<std::vector<Vec2>> bodyOutlines(const Scene& scene);
 
