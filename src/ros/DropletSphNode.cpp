@@ -171,7 +171,7 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
   // The solver is built, measured and stepped on one thread, the solver thread: had this
   // thread built it, its OpenMP team would stay beside the solver thread's, libgomp would count
   // more threads than cores and stop spinning at barriers (a futex sleep and wake-up at every
-  // parallel region: the node ran at 0.64-0.72 of the CLI's throughput, bench/node_overhead.sh).
+  // parallel region; the cost is in docs/performance.md, from bench/node_overhead.sh).
   std::promise<void> built, go;
   std::future<void> builtDone = built.get_future();
   std::shared_future<void> goSignal = go.get_future().share();

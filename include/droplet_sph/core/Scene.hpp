@@ -160,15 +160,14 @@ struct WettingProps {
   // What a wall particle contributes to the surface-stress pair sum of a fluid neighbour:
   //  Mirror: the fluid particle's own Pi (Pi_j = Pi_i per pair). With it the wall transmits
   //          the full contact-line traction alpha cos(theta_D) (method.md 2's f_cl).
-  //  Zero:   Pi_wall = 0 literally; the pair sum then transmits only half of it (measured:
-  //          0.217 vs 0.433 on the 90-degree drop at theta_D = 60), so the drop settles where
-  //          cos(theta) = cos(theta_D)/2.
+  //  Zero:   Pi_wall = 0 literally; the pair sum then transmits only half of it (the missing
+  //          wall half of the kernel sum), so the drop settles where cos(theta) = cos(theta_D)/2.
   //  Colour: walls carry Pi from their temporary colour: the part of the interface's stress
   //          band that lies inside the wall is there, so an interface that runs along the wall
   //          within a kernel support of it (a small-angle wedge) keeps its full tension. The
   //          default of closure line_force (with mirror, which repeats the fluid particle's
   //          own tensor all the way into the wall, the drop over-spreads at small angles and
-  //          over-lifts at large ones: 30 -> 24.9, 160 -> 173.9 at 0.5/30; bench/RESULTS.md).
+  //          over-lifts at large ones: docs/validation.md, bench/RESULTS.md).
   enum class WallStress { Mirror, Zero, Colour } wallStress = WallStress::Mirror;
   // Band scaling (ours, not the paper's; bench/RESULTS.md "Contact-angle range"): the
   // corrected particles' stress is scaled by sin(theta_act) / sin(theta_D), with sin(theta_act)
@@ -192,9 +191,8 @@ struct VelocityField {
 };
 
 // The most particles (fluid lattice sites, walls not counted) a scene may ask for: a guard
-// against a mistyped dx running the machine out of memory (measured 1,411 bytes per particle
-// with surface tension, bench/memory_1m.sh: 1.5e7 need ~20 GiB of these machines' 24), not a
-// limit of the method.
+// against a mistyped dx running the machine out of memory (the bytes per particle are in
+// docs/performance.md, from bench/memory_1m.sh), not a limit of the method.
 constexpr double kMaxLatticeSites = 1.5e7;
 
 // `background: auto` sets b = kAutoBackground alpha / h: the background pressure's pair force
