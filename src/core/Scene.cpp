@@ -480,7 +480,7 @@ Scene buildScene(const YAML::Node& root) {
     s.dx = r.number("dx", std::nullopt, 0, minSide / 4, true);
     s.kernel = kernelTypeFromName(
         r.text("kernel", std::string("quintic"), {"quintic", "wendland_c2", "wendland_c4"}));
-    s.hOverDx = r.number("h_over_dx", 1.0, 0.5, 3.0);
+    s.hOverDx = r.number("h_over_dx", 1.0, 0.5, 5.0);
     s.sortInterval = static_cast<int>(r.number("sort_interval", 100.0, 1, 1e6));
     s.skin = r.number("skin", 0.05, 0, 1);
     r.rejectUnknown();
