@@ -86,10 +86,11 @@ std::vector<double> originParam(const ros::NodeHandle& pnh) {
   return xyz;
 }
 
-// The one check of ~publish_rate, shared by the parameter and reconfigure; "" if allowed.
-std::string publishRateError(double hz) {
+// The one check of a rate (~publish_rate, shared by the parameter and reconfigure; ~clock_rate);
+// "" if allowed.
+std::string rateError(const std::string& name, double hz) {
   if (hz > 0.0 && hz <= 1000.0) return "";
-  return "publish_rate = " + std::to_string(hz) + ": allowed range (0, 1000] Hz";
+  return name + " = " + std::to_string(hz) + ": allowed range (0, 1000] Hz";
 }
 
 constexpr double kQuietPeriodS = 1.0;  // outside Running: publish on change, else once a second
@@ -133,10 +134,9 @@ DropletSphNode::DropletSphNode(ros::NodeHandle& nh, ros::NodeHandle& pnh) {
                              ": allowed range [0, inf) (sim time; 0 = off)");
   checkpoints_ = Schedule(checkpointEvery_);
   checkpoints_.skipPast(0.0);
-  if (const std::string e = publishRateError(publishRate_); !e.empty()) throw std::runtime_error("parameter ~" + e);
+  for (const auto& [name, hz] : {std::pair<const char*, double>{"publish_rate", publishRate_}, {"clock_rate", clockRate_}})
+    if (const std::string e = rateError(name, hz); !e.empty()) throw std::runtime_error("parameter ~" + e);
   snapPeriodS_ = 1.0 / publishRate_;
-  if (!(clockRate_ > 0.0 && clockRate_ <= 1000.0))
-    throw std::runtime_error("parameter ~clock_rate = " + std::to_string(clockRate_) + ": allowed range (0, 1000] Hz");
   if (threads_ < 0 || threads_ > 1024)
     throw std::runtime_error("parameter ~threads = " + std::to_string(threads_) + ": allowed range [0, 1024] (0: OpenMP's default)");
   if (frameId_.empty()) throw std::runtime_error("parameter ~frame_id is empty: give a frame name");
@@ -295,16 +295,17 @@ void DropletSphNode::solverLoop() {
           // The scene a reset starts from keeps the law in force (a finished run's too).
           WettingProps& w = scene_.wetting;
           w.law = change.law;
-          if (change.law == WettingProps::AngleLaw::Static) w.thetaDeg = change.theta * kDeg;
-          if (change.law == WettingProps::AngleLaw::Kistler) w.thetaEDeg = change.theta * kDeg;
-          if (change.law == WettingProps::AngleLaw::Hysteresis || change.law == WettingProps::AngleLaw::KistlerHysteresis)
-            w.thetaRDeg = change.thetaR * kDeg, w.thetaADeg = change.thetaA * kDeg;
           switch (change.law) {
-            case WettingProps::AngleLaw::Static: solver_->setContactAngle(change.theta); break;
-            case WettingProps::AngleLaw::Kistler: solver_->setDynamicContactAngle(change.theta); break;
+            case WettingProps::AngleLaw::Static:
+              solver_->setContactAngle(change.theta), w.thetaDeg = change.theta * kDeg;
+              break;
+            case WettingProps::AngleLaw::Kistler:
+              solver_->setDynamicContactAngle(change.theta), w.thetaEDeg = change.theta * kDeg;
+              break;
             case WettingProps::AngleLaw::Hysteresis:
             case WettingProps::AngleLaw::KistlerHysteresis:
               solver_->setHysteresis(change.thetaR, change.thetaA, change.law == WettingProps::AngleLaw::KistlerHysteresis);
+              w.thetaRDeg = change.thetaR * kDeg, w.thetaADeg = change.thetaA * kDeg;
               break;
           }
         }
@@ -556,24 +557,22 @@ void DropletSphNode::onClock(const ros::WallTimerEvent&) {
 
 void DropletSphNode::onDiagnostics(const ros::WallTimerEvent&) {
   std::lock_guard<std::mutex> registration(registrationMutex_);
-  Snapshot s;
-  {
+  Health h;
+  {  // the snapshot's numbers, not its frame (every particle)
     std::lock_guard<std::mutex> lock(snapMutex_);
-    s = snap_;
+    h.state = stateName(snap_.state);
+    h.simTime = snap_.diag.time;
+    h.step = snap_.diag.step;
+    h.realTimeFactor = snap_.realTimeFactor, h.stepsPerS = snap_.stepsPerS;
+    h.massDrift = snap_.massDrift, h.densityDeviation = snap_.diag.maxDensityDev;
+    h.lastError = snap_.lastError;
   }
   const ros::WallTime now = ros::WallTime::now();
-  Health h;
-  h.state = stateName(s.state);
-  h.simTime = s.diag.time;
-  h.step = s.diag.step;
   h.publishRateAsked = publishRate_;
   h.publishRate = (publications_ - publicationsSeen_) / std::max(1e-9, (now - diagnosedAt_).toSec());
-  h.realTimeFactor = s.realTimeFactor, h.stepsPerS = s.stepsPerS;
-  h.massDrift = s.massDrift, h.densityDeviation = s.diag.maxDensityDev;
-  h.lastError = s.lastError;
   publicationsSeen_ = publications_, diagnosedAt_ = now;
   diagnostic_msgs::DiagnosticArray array;
-  array.header.stamp = stampOf(s.diag.time);
+  array.header.stamp = stampOf(h.simTime);
   array.status.push_back(toDiagnosticStatus(h, ros::this_node::getName()));
   diagnosticsPub_.publish(array);
 }
@@ -657,6 +656,15 @@ bool DropletSphNode::onControl(Control::Request& req, Control::Response& res) {
   return true;
 }
 
+bool DropletSphNode::control(const std::string& command, uint32_t steps, std::string& message) {
+  Control::Request req;
+  Control::Response res;
+  req.command = command, req.steps = steps;
+  onControl(req, res);
+  message = res.message;
+  return res.success;
+}
+
 void DropletSphNode::applyControl(const Control::Request& req, Control::Response& res) {
   std::lock_guard<std::mutex> lock(mutex_);
   res.success = transition(req.command, req.steps, res.message);
@@ -691,20 +699,14 @@ bool DropletSphNode::transition(const std::string& c, uint32_t steps, std::strin
 
 bool DropletSphNode::onEmptyControl(const std::string& command, std_srvs::Empty::Request&, std_srvs::Empty::Response&) {
   std::string message;
-  bool applied;
-  {
-    std::lock_guard<std::mutex> lock(mutex_);
-    applied = transition(command, 0, message);
-  }
+  const bool applied = control(command, 0, message);
   // std_srvs/Empty has no reply: a refusal is the call's failure, its reason in the log.
   if (!applied) ROS_WARN("%s: %s refused: %s", me(), command.c_str(), message.c_str());
-  else if (command != "reset") showInReconfigure([&](DropletSphConfig& cfg) { cfg.paused = command == "pause"; });
   return applied;
 }
 
 bool DropletSphNode::onStepOnce(std_srvs::Trigger::Request&, std_srvs::Trigger::Response& res) {
-  std::lock_guard<std::mutex> lock(mutex_);
-  res.success = transition("step", 1, res.message);
+  res.success = control("step", 1, res.message);
   return true;
 }
 
@@ -761,7 +763,7 @@ void DropletSphNode::onReconfigure(DropletSphConfig& config, uint32_t level) {
     }
   }
   if (level & kRate) {
-    if (const std::string e = publishRateError(config.publish_rate); !e.empty()) {
+    if (const std::string e = rateError("publish_rate", config.publish_rate); !e.empty()) {
       ROS_WARN("%s: reconfigure refused: %s", me(), e.c_str());
     } else {
       publishRate_ = config.publish_rate;

@@ -91,6 +91,9 @@ private:
   // state in force. Returns whether it applies; `message` says what it did or why not. mutex_.
   bool transition(const std::string& command, uint32_t steps, std::string& message);
   State startState() const { return autostart_ ? State::Running : State::Idle; }
+  // A run-control command as ~control takes it (the state machine, then reconfigure's paused
+  // field): the std_srvs services' one path. Returns whether it applied.
+  bool control(const std::string& command, uint32_t steps, std::string& message);
   // std_srvs: ~pause, ~unpause, ~reset (Empty; also ~pause_physics, ~unpause_physics,
   // ~reset_simulation, gazebo's names), ~step (Trigger: one step), ~write_checkpoint.
   bool onEmptyControl(const std::string& command, std_srvs::Empty::Request&, std_srvs::Empty::Response&);
