@@ -34,7 +34,7 @@ def fit(t, x, t0, period, gamma, skip, span):
         A, g, w, ph, c = p
         return A * np.exp(-g * tt) * np.cos(w * tt + ph) + c - xx
 
-    A, g, w, _, _ = least_squares(res, [np.abs(xx).max(), gamma, 2 * math.pi / period, 0.0, 0.0]).x
+    _, g, w, _, _ = least_squares(res, [np.abs(xx).max(), gamma, 2 * math.pi / period, 0.0, 0.0]).x
     return 2 * math.pi / w, g
 
 
@@ -47,12 +47,12 @@ def main():
             print("n%d: no summary" % n)
             continue
         s = json.load(open(os.path.join(d, "summary.json")))
-        ts = h5py.File(os.path.join(d, "run.h5"), "r")["timeseries"]
-        t, x = ts["time"][:], ts["deformation"][:]
+        with h5py.File(os.path.join(d, "run.h5"), "r") as f:
+            t, x = f["timeseries/time"][:], f["timeseries/deformation"][:]
+            t0 = yaml.safe_load(f.attrs["scene"])["velocity_field"]["at_time"]  # the kick
         T0, g0 = s["period_viscous_theory"], s["damping_rate_theory"]
-        t0 = yaml.safe_load(h5py.File(os.path.join(d, "run.h5"), "r").attrs["scene"])["velocity_field"]["at_time"]  # the kick
         est = [fit(t, x, t0, T0, g0, sk, sp) for sk, sp in WINDOWS]
-        T, g = fit(t, x, t0, T0, g0, SKIP, SPAN)
+        T, g = est[WINDOWS.index((SKIP, SPAN))]
         eT = [100 * (e[0] / T0 - 1) for e in est]
         eg = [100 * (e[1] / g0 - 1) for e in est]
         rows.append((n, 0.5 / n, 100 * (T / T0 - 1), 100 * (g / g0 - 1), min(eT), max(eT), min(eg), max(eg), s))
