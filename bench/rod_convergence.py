@@ -1,6 +1,6 @@
 """Table of bench/rod_convergence.sh: mode 2's period and damping rate against the exact
-linear theory (summary.json `period_viscous_theory`, `damping_rate_theory`: Analysis.hpp
-dropModeExact), from a least-squares fit of
+linear theory for the radius of the liquid's lattice area (summary.json
+`period_viscous_theory_lattice`, `damping_rate_theory_lattice`: DropModes.hpp dropModeExact), from a least-squares fit of
     x(t) = c + A exp(-gamma t) cos(omega t + phi)
 to the liquid's quadrupole moment (run.h5 timeseries `deformation`) over [t_kick + SKIP,
 t_kick + SKIP + SPAN exact periods]; the kick's first response is not the normal mode alone,
@@ -50,20 +50,21 @@ def main():
         with h5py.File(os.path.join(d, "run.h5"), "r") as f:
             t, x = f["timeseries/time"][:], f["timeseries/deformation"][:]
             t0 = yaml.safe_load(f.attrs["scene"])["velocity_field"]["at_time"]  # the kick
-        T0, g0 = s["period_viscous_theory"], s["damping_rate_theory"]
+        T0, g0 = s["period_viscous_theory_lattice"], s["damping_rate_theory_lattice"]
         est = [fit(t, x, t0, T0, g0, sk, sp) for sk, sp in WINDOWS]
         T, g = est[WINDOWS.index((SKIP, SPAN))]
         eT = [100 * (e[0] / T0 - 1) for e in est]
         eg = [100 * (e[1] / g0 - 1) for e in est]
         rows.append((n, 0.5 / n, 100 * (T / T0 - 1), 100 * (g / g0 - 1), min(eT), max(eT), min(eg), max(eg), s))
-    print("| 0.5/N | per radius | period | error | windows | damping rate | error | windows | wall s |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| 0.5/N | per radius | lattice R / R | period | exact | error | windows | damping rate | exact | error | windows | wall s |")
+    print("|---|---|---|---|---|---|---|---|---|---|---|---|")
     for n, dx, eT, eg, lo, hi, glo, ghi, s in rows:
-        T0, g0 = s["period_viscous_theory"], s["damping_rate_theory"]
-        print("| 0.5/%d | %.1f | %.4f | %+.2f%% | %+.2f to %+.2f | %.3f | %+.1f%% | %+.1f to %+.1f | %.0f |" % (
-            n, 0.1875 / dx, T0 * (1 + eT / 100), eT, lo, hi, g0 * (1 + eg / 100), eg, glo, ghi, s["wall_time_s"]))
+        T0, g0 = s["period_viscous_theory_lattice"], s["damping_rate_theory_lattice"]
+        print("| 0.5/%d | %.1f | %.5f | %.4f | %.4f | %+.2f%% | %+.2f to %+.2f | %.3f | %.3f | %+.1f%% | %+.1f to %+.1f | %.0f |" % (
+            n, 0.1875 / dx, s["radius_lattice"] / 0.1875, T0 * (1 + eT / 100), T0, eT, lo, hi, g0 * (1 + eg / 100), g0, eg,
+            glo, ghi, s["wall_time_s"]))
     if rows:
-        print("exact: period %.4f, damping rate %.4f" % (rows[0][8]["period_viscous_theory"], rows[0][8]["damping_rate_theory"]))
+        print("exact for R = 0.1875: period %.4f, damping rate %.4f" % (rows[0][8]["period_viscous_theory"], rows[0][8]["damping_rate_theory"]))
     for name, k in (("period", 2), ("damping rate", 3)):
         errs = [r[k] for r in rows]
         later = rows[1:]

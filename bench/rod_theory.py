@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """An independent solution of the mode-n normal-mode problem of a 2D drop in another viscous
-fluid (the cross-check of Analysis.hpp dropModeExact and of the reference values in
+fluid (the cross-check of DropModes.hpp dropModeExact and of the reference values in
 test/core/test_drop_modes.cpp), with SciPy's complex Bessel functions and mpmath's root finder.
 
 Unknowns (A, B, C, D, eta): phi = A r^n, psi = B I_n(q r) inside; phi = C r^-n, psi = D K_n(q r)

@@ -622,6 +622,12 @@ Scene buildScene(const YAML::Node& root) {
     s.surfaceTension.tensor = st.text("tensor", std::string("lafaurie"), {"lafaurie", "hu_adams"}) == "hu_adams"
                                   ? SurfaceTensionProps::Tensor::HuAdams
                                   : SurfaceTensionProps::Tensor::Lafaurie;
+    const std::string form = st.text("form", std::string(s.freeSurface ? "curvature" : "stress"), {"stress", "curvature"});
+    if (form == "stress" && s.freeSurface)
+      fail(st.key("form"), st.child("form"), "a free surface (gas: none) has no outer half of the band to carry the stress; use curvature");
+    if (form == "curvature" && st.has("tensor"))
+      fail(st.key("tensor"), st.child("tensor"), "applies to form: stress only (curvature has no tensor)");
+    s.surfaceTension.form = form == "curvature" ? SurfaceTensionProps::Form::Curvature : SurfaceTensionProps::Form::Stress;
     st.rejectUnknown();
     if (!s.phases[kLiquid].present || (!s.phases[kGas].present && !s.freeSurface))
       fail("surface_tension", top.child("surface_tension"), "needs both phases, liquid and gas (or gas: none)");
@@ -649,6 +655,8 @@ Scene buildScene(const YAML::Node& root) {
     // Both models' keys may stand in one file; `model` picks which apply.
     if (wp.model == WettingProps::Model::ThreePhase && s.freeSurface)
       fail(w.key("model"), w.child("model"), "three_phase needs the gas (alpha_sg); with gas: none use corrected");
+    if (wp.model == WettingProps::Model::ThreePhase && s.surfaceTension.form == SurfaceTensionProps::Form::Curvature)
+      fail(w.key("model"), w.child("model"), "three_phase needs the walls' stress tensors (surface_tension.form: stress)");
     const bool three = wp.model == WettingProps::Model::ThreePhase;
     const bool corrected = wp.model == WettingProps::Model::Corrected;
     wp.alphaSL = w.number("alpha_sl", three ? std::nullopt : std::optional<double>(0.0), 0, kInf);
@@ -709,12 +717,27 @@ Scene buildScene(const YAML::Node& root) {
       throw SceneError("scene: " + solid.key + ": a body's own theta_a_deg / theta_r_deg need wetting.model corrected with angle_law hysteresis");
   if (top.has("velocity_field")) {
     MapReader vf(top.child("velocity_field"), "velocity_field");
-    vf.text("type", std::nullopt, {"mode2_eq14"});
-    s.velocityField.on = true;
-    s.velocityField.V0 = vf.number("V0", std::nullopt, -kInf, kInf);
-    s.velocityField.r0 = vf.number("r0", std::nullopt, 0, kInf, true);
-    s.velocityField.center = vf.vec2("center", std::nullopt);
-    s.velocityField.atTime = vf.number("at_time", 0.0, 0, kInf);
+    VelocityField& f = s.velocityField;
+    const bool exact = vf.text("type", std::nullopt, {"mode2_eq14", "mode2_exact"}) == "mode2_exact";
+    f.on = true;
+    f.center = vf.vec2("center", std::nullopt);
+    f.atTime = vf.number("at_time", 0.0, 0, kInf);
+    if (!exact) {
+      f.V0 = vf.number("V0", std::nullopt, -kInf, kInf);
+      f.r0 = vf.number("r0", std::nullopt, 0, kInf, true);
+    } else {
+      f.type = VelocityField::Type::Mode2Exact;
+      f.amplitude = vf.number("amplitude", std::nullopt, 0, 0.5, true);
+      const Body* drop = s.drop();
+      const PhaseProps &in = s.phases[kLiquid], &out = s.phases[kGas];
+      if (!drop || drop->shape != Body::Shape::Circle)
+        fail(vf.key("type"), vf.child("type"), "mode2_exact needs a circular liquid body (the drop)");
+      if (!out.present || !(in.mu > 0.0) || !(out.mu > 0.0) || !s.surfaceTension.on)
+        fail(vf.key("type"), vf.child("type"), "mode2_exact needs surface_tension and both phases with mu > 0");
+      f.mode = dropModeField(2, s.surfaceTension.alpha, in.rho0, in.mu, out.rho0, out.mu, drop->radius);
+      if (!std::isfinite(f.mode.s.real()))
+        fail(vf.key("type"), vf.child("type"), "mode2_exact: this drop has no damped oscillation (overdamped)");
+    }
     vf.rejectUnknown();
   }
   {
@@ -756,7 +779,10 @@ Scene buildScene(const YAML::Node& root) {
 
 // Paper eq. 14, V_y with the minus sign that makes the field divergence-free and mode 2
 // (stretch in x, squeeze in y), as method.md 5 explains.
-Vec2 VelocityField::operator()(const Vec2& p) const {
+Vec2 VelocityField::operator()(const Vec2& p, int phase) const {
+  // eta0 = i amplitude R: eta(t) = Re(eta0 exp(s t)) is 0 at t = 0 (the drop is circular).
+  if (type == Type::Mode2Exact) return mode.velocity(p - center, phase == kLiquid, {0.0, amplitude * mode.R});
+  if (phase != kLiquid) return Vec2::Zero();
   const double x = p.x() - center.x(), y = p.y() - center.y(), r = std::hypot(x, y);
   if (r == 0.0) return Vec2::Zero();
   const double e = std::exp(-r / r0);

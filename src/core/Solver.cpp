@@ -67,7 +67,7 @@ Solver::Solver(const Scene& scene)
   evaluateForces();
   dt_ = dtInitial_ = chooseTimeStep(maxSpeed2());
   if (scene_.velocityField.on && scene_.velocityField.atTime <= 0.0) {
-    setVelocity([&](const Vec2& r, int ph) { return ph == kLiquid ? scene_.velocityField(r) : Vec2(Vec2::Zero()); });
+    setVelocity([&](const Vec2& r, int ph) { return scene_.velocityField(r, ph); });
     velocityFieldApplied_ = true;
   }
 }
@@ -300,8 +300,8 @@ void Solver::step() {
   lap(timings_.dt);
   const VelocityField& field = scene_.velocityField;
   if (field.on && !velocityFieldApplied_ && time_ >= field.atTime) {
-    // After the relaxation: the liquid takes the field, the gas is set to rest.
-    setVelocity([&](const Vec2& r, int ph) { return ph == kLiquid ? field(r) : Vec2(Vec2::Zero()); });
+    // After the relaxation, the fluids take the field (VelocityField).
+    setVelocity([&](const Vec2& r, int ph) { return field(r, ph); });
     velocityFieldApplied_ = true;
   }
 }
@@ -642,12 +642,18 @@ void Solver::computeSurfaceTension() {
     freeSurfaceNormals(pairs_, kernel_.h(), ps_.nFluid, fill_, kFreeSurfaceFillCut, ps_);
     if (corrected) wetting_.correctNormals(ps_);
     ps_.mirrorVectorToGhosts(ps_.gradC);
-    interfaceParticles_ = freeSurfaceForces(pairs_, scene_.surfaceTension.alpha / freeSurfaceBand_, scene_.dx, ps_.nFluid, ps_, surfaceForce_);
+    interfaceParticles_ = curvatureForces(pairs_, scene_.surfaceTension.alpha / freeSurfaceBand_, scene_.dx, ps_.nFluid, ps_, surfaceForce_);
     return;
   }
   const size_t rows = ps_.nFluid + (wallRows ? ps_.nWall : 0);
   interfaceParticles_ = computeSurfaceStress(pairs_, alpha_, kernel_.h(), scene_.surfaceTension.isotropic(), rows, ps_);
   if (corrected) wetting_.correctNormals(ps_);
+  if (scene_.surfaceTension.form == SurfaceTensionProps::Form::Curvature) {
+    // The stress pairs are off (computeAccelerations); hasPi still marks the interface's rows.
+    ps_.mirrorVectorToGhosts(ps_.gradC);
+    curvatureForces(pairs_, scene_.surfaceTension.alpha, scene_.dx, ps_.nFluid, ps_, surfaceForce_);
+    return;
+  }
   ps_.mapToGhosts(ps_.Pi, [](const GhostMap& map, const Sym2& t) { return map.tensor(t); });
   ps_.copyToGhosts(ps_.hasPi);
 }
@@ -743,8 +749,10 @@ void Solver::computeAccelerations() {
   const uint8_t* __restrict noSlip = ps_.noSlip.data();
   const uint8_t* __restrict hasPi = ps_.hasPi.data();
   const Sym2* __restrict Pi = ps_.Pi.data();
-  // A free surface's CSF force (freeSurfaceForces); the stress pairs are then all zero.
-  const Vec2* __restrict csf = freeSurface && surfaceTension ? surfaceForce_.data() : nullptr;
+  // The curvature form's force (curvatureForces) in place of the stress pairs.
+  const bool curvature = surfaceTension && scene_.surfaceTension.form == SurfaceTensionProps::Form::Curvature;
+  const bool stressPairs = surfaceTension && !curvature;
+  const Vec2* __restrict csf = curvature ? surfaceForce_.data() : nullptr;
   const double* __restrict fillI = fill_.data();
 // Static, contiguous rows: each thread reads the pair data PairList::refresh wrote on it (the
 // interface rows cost more and sit together, but a dynamic split read the other core's cache
@@ -757,7 +765,7 @@ void Solver::computeAccelerations() {
     const double pTermI = freeSurface && pTerm[i] < 0.0 && fillI[i] >= kFreeSurfaceFillCut ? -pTerm[i] : pTerm[i];
     const double* etaI = etaPair[phase[i]];
     const Vec2 ri = r[i], vi = v[i];
-    const bool piI = surfaceTension && hasPi[i];
+    const bool piI = stressPairs && hasPi[i];
     const Sym2 piTermI = Pi[i] * invS2i;
     Vec2 force = Vec2::Zero(), stWallTan = Vec2::Zero();
     for (uint32_t k = start[i]; k < start[i + 1]; ++k) {
@@ -770,7 +778,7 @@ void Solver::computeAccelerations() {
         pair += (tensile[i] + tensile[j]) * f2 * f2;
       }
       force -= pair * Fr * dr;
-      if (surfaceTension && (piI || hasPi[j])) {
+      if (stressPairs && (piI || hasPi[j])) {
         const Sym2& piJ = mirrorWall && phase[j] == kSolid ? Pi[i] : Pi[j];
         const Vec2 st = Fr * ((piTermI + piJ * invS2[j]) * dr);
         force += st;

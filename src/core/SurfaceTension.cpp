@@ -44,28 +44,31 @@ double freeSurfaceBand(const Kernel& kernel, double dx, double sigma0, double fi
   return band;
 }
 
-size_t freeSurfaceForces(const PairList& pairs, double alpha, double dx, size_t nRows, const ParticleSet& ps,
-                         std::vector<Vec2>& force) {
+size_t curvatureForces(const PairList& pairs, double alpha, double dx, size_t nRows, const ParticleSet& ps,
+                       std::vector<Vec2>& force) {
   force.assign(nRows, Vec2::Zero());
+  // The outward normal's direction (from the liquid into the gas) of a particle with a colour
+  // gradient: a liquid's gradC points toward the gas already, a gas particle's toward the liquid.
+  auto outward = [&](size_t i) { return ps.phase[i] == kGas ? Vec2(-ps.gradC[i]) : ps.gradC[i]; };
   size_t count = 0;
 #pragma omp parallel for schedule(dynamic, 128) reduction(+ : count)
   for (size_t i = 0; i < nRows; ++i) {
     const Vec2 gi = ps.gradC[i];
     if (gi.x() == 0.0 && gi.y() == 0.0) continue;
     ++count;
-    const Vec2 ni = gi.normalized(), ti(-ni.y(), ni.x());
+    const Vec2 ni = outward(i).normalized(), ti(-ni.y(), ni.x());
     double num = 0.0, den = 0.0;
     for (uint32_t n = pairs.start[i]; n < pairs.start[i + 1]; ++n) {
       const int32_t j = pairs.j[n];
       const Vec2 gj = ps.gradC[j];
-      if (ps.phase[j] != kLiquid || (gj.x() == 0.0 && gj.y() == 0.0)) continue;
+      if (ps.phase[j] == kSolid || (gj.x() == 0.0 && gj.y() == 0.0)) continue;
       const double w = -pairs.Fr[n] / ps.sigma[j];  // V_j |dW/dr| / r >= 0
       const double along = (ps.r[j] - ps.r[i]).dot(ti);
-      num += w * (gj.normalized() - ni).dot(ti) * along;
+      num += w * (outward(j).normalized() - ni).dot(ti) * along;
       den += w * along * along;
     }
     const double kappa = den > 0.0 ? std::clamp(num / den, -1.0 / dx, 1.0 / dx) : 0.0;
-    force[i] = -alpha * kappa * gi / ps.sigma[i];
+    force[i] = -alpha * kappa * outward(i) / ps.sigma[i];
   }
   return count;
 }

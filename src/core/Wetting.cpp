@@ -397,6 +397,7 @@ void Wetting::correctNormals(ParticleSet& ps) {
     return;
   const double dx = scene_.dx, alpha = scene_.surfaceTension.alpha;
   const double tiny = 1e-6 / (scene_.hOverDx * dx);
+  const bool curvature = scene_.surfaceTension.form == SurfaceTensionProps::Form::Curvature;
   // The zone of eq. 12: fluid particles with a normal, in the first contact_layers above a
   // wall and within contact_width of that wall's nearest contact line.
   zoneLine_.assign(ps.nFluid, -1);
@@ -432,8 +433,8 @@ void Wetting::correctNormals(ParticleSet& ps) {
     const int32_t l = zoneLine_[i];
     if (l < 0) continue;
     const Vec2 n = lines_[l].normal(lineTheta_[l]);
-    if (scene_.freeSurface) {  // the CSF force takes the corrected normal from gradC (freeSurfaceForces)
-      ps.gradC[i] = scale[l] * ps.gradC[i].norm() * n;
+    if (curvature) {  // the CSF force takes the corrected normal from gradC (curvatureForces)
+      ps.gradC[i] = scale[l] * ps.gradC[i].norm() * (ps.phase[i] == kLiquid ? n : Vec2(-n));
       continue;
     }
     ps.Pi[i] = surfaceStress(alpha * scale[l], ps.gradC[i].norm(), ps.phase[i] == kLiquid ? n : Vec2(-n),
@@ -472,27 +473,27 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
     }
   };
   // Per line the normalisations sum_j m_j W_j and sum_j V_j W_j (V_j = m_j / rho0 of j's
-  // phase) and, at a free surface, the liquid's normals sum_j W_j gradC_j; ghosts included.
+  // phase) and, in the curvature form, the liquid's normals sum_j W_j gradC_j; ghosts included.
   auto volume = [&](size_t i) { return ps.m[i] / scene_.phases[ps.phase[i]].rho0; };
   std::vector<double> massW(nl, 0.0), volumeW(nl, 0.0);
   std::vector<Vec2> normalW(nl, Vec2::Zero());
-  const bool freeSurface = scene_.freeSurface;
+  const bool curvature = scene_.surfaceTension.form == SurfaceTensionProps::Form::Curvature;
   auto visit = [&](size_t i) {
     nearLines(i, [&](size_t l, double W) {
       massW[l] += ps.m[i] * W;
       volumeW[l] += volume(i) * W;
-      if (freeSurface && ps.phase[i] == kLiquid) normalW[l] += W * ps.gradC[i];
+      if (curvature && ps.phase[i] == kLiquid) normalW[l] += W * ps.gradC[i];
     });
   };
   for (size_t i = 0; i < ps.nFluid; ++i) visit(i);
   for (size_t i = ps.ghostBegin(); i < ps.size(); ++i) visit(i);
-  // At a free surface the CSF force (freeSurfaceForces) has no stress pairs with the walls and
+  // The curvature form (at a free surface always) has no stress pairs with the walls and
   // leaves out the interface's own pull at its end, alpha t along the interface; its part along
   // the wall, -alpha cos(theta_act) t_gas, goes in beside Young's force (the contact-line force
   // of Huber et al. 2016): alpha (cos theta_l - cos theta_act) t_gas, theta_act from the
   // liquid's normals within a kernel support of x_l (n = n_wall cos theta + t_gas sin theta),
   // weighted by W(|r_i - x_l|) |gradC_i|.
-  if (freeSurface)
+  if (curvature)
     for (size_t l = 0; l < nl; ++l) {
       const Vec2& n = normalW[l];
       const double cosAct = n.squaredNorm() > 0.0 ? n.normalized().dot(lines_[l].wallNormal) : std::cos(lineTheta_[l]);

@@ -1,4 +1,4 @@
-// The theory of a 2D drop's mode-n oscillation the rod is compared with (Analysis.hpp):
+// The theory of a 2D drop's mode-n oscillation the rod is compared with (DropModes.hpp):
 // the inviscid frequency, the irrotational damping, and the exact linear theory of two
 // viscous fluids (dropModeExact).
 #include <gtest/gtest.h>
@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "droplet_sph/core/Analysis.hpp"
+#include "droplet_sph/core/DropModes.hpp"
 #include "droplet_sph/core/Types.hpp"
 
 using namespace droplet_sph;
@@ -53,4 +54,47 @@ TEST(DropModes, ExactTheoryOfTheRodMatchesASecondImplementation) {
   // it gives a period 7.7% short (0.2962) and a damping 12% high (2.276).
   const double w0 = dropModeOmega0(2, 1.0, 1.0, 1.0, 0.1875), g = dropModeDamping(2, 0.01, 0.01, 1.0, 1.0, 0.1875);
   EXPECT_NEAR(dampedPeriod(w0, g), 0.2962, 5e-5);
+}
+
+TEST(DropModes, TheExactModesFieldMeetsTheInterfaceConditions) {
+  // The rod at mu 0.01 (both fluids), its mode 2 started with eta(0) = 0, eta0 = i 0.03 R.
+  const double R = 0.1875, A = 0.03;
+  const DropModeField f = dropModeField(2, 1.0, 1.0, 0.01, 1.0, 0.01, R);
+  ASSERT_TRUE(std::isfinite(f.s.real()));
+  EXPECT_EQ(f.s, dropModeExact(2, 1.0, 1.0, 0.01, 1.0, 0.01, R));
+  const std::complex<double> eta0(0.0, A * R);
+  // Kinematics: the interface moves with the fluid, u_r(R, 0) = Re(eta0 s) = -A R omega.
+  const Vec2 at0 = f.velocity({R, 0.0}, true, eta0);
+  EXPECT_NEAR(at0.x(), -A * R * f.s.imag(), 1e-9);
+  EXPECT_NEAR(at0.y(), 0.0, 1e-12);
+  // Both components continuous across r = R, at any angle (the no-slip condition between the
+  // fluids); a wrong sign of the stream function's part or a wrong Bessel ratio breaks it by
+  // the vortical part's size, a tenth of |u| and more here. 1e-9: the null vector's round-off.
+  const double scale = A * R * std::abs(f.s);
+  for (double theta : {0.1, 0.5, 0.9, 1.3}) {
+    const Vec2 d(R * std::cos(theta), R * std::sin(theta));
+    EXPECT_LT((f.velocity(d, true, eta0) - f.velocity(d, false, eta0)).norm(), 1e-9 * scale) << theta;
+  }
+  // Divergence-free on both sides (central differences, step 1e-5 R: their error ~1e-10 of
+  // |u| / R, against 1 for a field that is not).
+  const double e = 1e-5 * R;
+  for (const Vec2 d : {Vec2(0.3 * R, 0.5 * R), Vec2(0.9 * R, 0.2 * R), Vec2(1.2 * R, 0.7 * R), Vec2(2.5 * R, 1.0 * R)}) {
+    const bool inner = d.norm() < R;
+    const double div = (f.velocity(d + Vec2(e, 0), inner, eta0).x() - f.velocity(d - Vec2(e, 0), inner, eta0).x() +
+                        f.velocity(d + Vec2(0, e), inner, eta0).y() - f.velocity(d - Vec2(0, e), inner, eta0).y()) /
+                       (2 * e);
+    EXPECT_LT(std::abs(div), 1e-6 * scale / R) << d.transpose();
+  }
+  // Nearly inviscid (mu 1e-6), the field away from the interface's boundary layer (its
+  // thickness sqrt(nu / omega) = 1e-4 R) is Lamb's potential flow: inside phi ~ r^2 cos 2 theta,
+  // u = U (x, -y) / R, outside phi ~ r^-2 cos 2 theta, u falls as (R / r)^3. 1e-3: the layer's
+  // O(sqrt(nu)) correction to the mode.
+  const DropModeField g = dropModeField(2, 1.0, 1.0, 1e-6, 1.0, 1e-6, R);
+  const double U = g.velocity({R, 0.0}, true, eta0).x();
+  const Vec2 in = g.velocity({0.3 * R, 0.4 * R}, true, eta0);
+  EXPECT_NEAR(in.x() / U, 0.3, 1e-3);
+  EXPECT_NEAR(in.y() / U, -0.4, 1e-3);
+  EXPECT_NEAR(g.velocity({2 * R, 0.0}, false, eta0).x() / U, 1.0 / 8, 1e-3);
+  // Overdamped or inviscid: no mode, NaN.
+  EXPECT_TRUE(std::isnan(dropModeField(2, 1.0, 1.0, 0.0, 1.0, 0.01, R).s.real()));
 }

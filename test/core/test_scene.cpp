@@ -122,6 +122,12 @@ INSTANTIATE_TEST_SUITE_P(
         Bad{"band scaling not boolean", {{"surface_tension.alpha", "1"}, {"wetting.model", "corrected"}, {"wetting.theta_deg", "60"}, {"wetting.band_scaling", "maybe"}}, nullptr, {"wetting.band_scaling", "true or false"}},
         Bad{"not a number", {{"phases.liquid.mu", "nan"}}, nullptr, {"phases.liquid.mu", "nan", "allowed range"}},
         Bad{"newline inside a value", {{"resolution.kernel", "\"cu\\nbic\""}}, nullptr, {"resolution.kernel", "'cu\\nbic'"}},
+        Bad{"stress form at a free surface", {{"surface_tension.alpha", "1"}, {"gas", "none"}, {"surface_tension.form", "stress"}}, nullptr, {"surface_tension.form", "use curvature"}},
+        Bad{"tensor with the curvature form", {{"surface_tension.alpha", "1"}, {"surface_tension.form", "curvature"}, {"surface_tension.tensor", "lafaurie"}}, nullptr, {"surface_tension.tensor", "form: stress only"}},
+        Bad{"three_phase with the curvature form", {{"surface_tension", "{alpha: 1, form: curvature}"}, {"wetting", "{model: three_phase, alpha_sl: 0.5, alpha_sg: 0.5}"}}, nullptr, {"wetting.model", "form: stress"}},
+        Bad{"eq. 14's keys with the exact mode", {{"surface_tension.alpha", "1"}, {"velocity_field", "{type: mode2_exact, amplitude: 0.03, center: [0, 0.1], V0: 5}"}}, nullptr, {"velocity_field.V0", "unknown key"}},
+        Bad{"the exact mode without viscosity", {{"surface_tension.alpha", "1"}, {"phases.gas.mu", "0"}, {"velocity_field", "{type: mode2_exact, amplitude: 0.03, center: [0, 0.1]}"}}, nullptr, {"velocity_field.type", "mu > 0"}},
+        Bad{"the exact mode's amplitude too large", {{"surface_tension.alpha", "1"}, {"velocity_field", "{type: mode2_exact, amplitude: 0.7, center: [0, 0.1]}"}}, nullptr, {"velocity_field.amplitude", "0.7"}},
         Bad{"too many particles", {{"resolution.dx", "0.5/50000"}}, nullptr, {"resolution.dx", "2.5e+09 particles", "1.5e+07"}}),
     [](const ::testing::TestParamInfo<Bad>& info) {
       std::string name = info.param.what;

@@ -116,7 +116,7 @@ TEST(SurfaceTension, OscillatingRodPeriod) {
             << m["damping_rate_theory"] << ")\n";
   EXPECT_NEAR(m["period_exact"], 0.2945, 1e-4);  // 2 pi / sqrt(6 alpha / (2 R^3))
   ASSERT_GE(m["oscillation_extrema"], 3);         // a full period was seen
-  // Against the exact linear theory of two viscous fluids (Analysis.hpp dropModeExact: 0.3680
+  // Against the exact linear theory of two viscous fluids (DropModes.hpp dropModeExact: 0.3680
   // at mu 0.05; the irrotational estimate, 0.3482, leaves out the interface's boundary layer).
   // Measured 0.3635 (-1.2%); bench/rod_study.sh gives -0.6 to -5.5% over mu 0.01-0.05 and
   // N = 30-120, and the box's no-slip walls, which the theory does not have, lengthen it by

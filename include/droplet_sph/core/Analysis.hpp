@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "droplet_sph/core/Diagnostics.hpp"
+#include "droplet_sph/core/DropModes.hpp"
 #include "droplet_sph/core/Scene.hpp"
 
 namespace droplet_sph {
@@ -27,31 +28,6 @@ struct Oscillation {
 };
 Oscillation analyseOscillation(const std::vector<double>& t, const std::vector<double>& x,
                                double tStart, double window, double minFraction = 0.05);
-
-// Mode-n oscillation of a 2D (cylindrical) drop of radius R, inner/outer densities and
-// viscosities. Inviscid: omega0^2 = n (n^2 - 1) alpha / ((rho_in + rho_out) R^3).
-double dropModeOmega0(int n, double alpha, double rhoIn, double rhoOut, double R);
-// Amplitude damping rate of that mode from the viscous dissipation of the irrotational
-// flow inside (phi ~ r^n) and outside (phi ~ r^-n), for weak damping:
-//   gamma = 2 n ((n - 1) mu_in + (n + 1) mu_out) / ((rho_in + rho_out) R^2).
-double dropModeDamping(int n, double muIn, double muOut, double rhoIn, double rhoOut, double R);
-// Period of the damped oscillator, 2 pi / sqrt(omega0^2 - gamma^2) (infinite if overdamped).
-double dampedPeriod(double omega0, double gamma);
-// The exact linear theory of the same mode (normal modes of two viscous fluids, unbounded,
-// Prosperetti's approach in 2D): the complex growth rate s = -gamma + i omega of a perturbation
-// exp(s t + i n theta). Each fluid's velocity is a potential part (r^n inside, r^-n outside)
-// plus a vortical one (stream function I_n(q r) inside, K_n(q r) outside, q^2 = s rho / mu);
-// at r = R both velocity components and the tangential stress are continuous, the interface
-// moves with the fluid, and the normal stress jumps by alpha (n^2 - 1) eta / R^2. With two
-// fluids the vortical boundary layer at the interface changes the damping (as mu falls it
-// dominates it, O(sqrt(mu)) against O(mu)) and lowers the frequency by O(sqrt(mu)), which the
-// irrotational gamma above leaves out: for the rod (R = 0.1875, rho 1 / 1, alpha 1) at
-// mu = 0.01 the period is 0.3208, not 0.2962. Needs n >= 2, alpha > 0 and mu > 0 in both
-// fluids; starts from -gamma + i omega0 and returns NaN if no damped oscillation is found
-// (overdamped, or no convergence). Small |q R| (very viscous fluids, |q R| < 1) loses
-// digits: the Bessel integrals cancel there.
-std::complex<double> dropModeExact(int n, double alpha, double rhoIn, double muIn, double rhoOut, double muOut,
-                                   double R);
 
 // The exact 2D equilibrium of a drop of area A at angle theta (radians), no gravity: an arc
 // of radius R meeting the wall(s) at theta. `wetted` is the length of wall it covers (what

@@ -10,6 +10,7 @@
 
 #include "droplet_sph/core/Kernels.hpp"
 #include "droplet_sph/core/Surface.hpp"
+#include "droplet_sph/core/DropModes.hpp"
 #include "droplet_sph/core/Types.hpp"
 
 namespace droplet_sph {
@@ -117,6 +118,15 @@ struct SurfaceTensionProps {
   enum class Tensor { Lafaurie, HuAdams } tensor = Tensor::Lafaurie;
   // The isotropic coefficient c of alpha |gradC| (c I - n n).
   double isotropic() const { return tensor == Tensor::Lafaurie ? 1.0 : 0.5; }
+  // How the interface's force enters the momentum equation:
+  //  Stress:    the divergence of the tensor above (eqs. 9-11), pairwise, momentum-conserving;
+  //             its tension alpha |gradC| along the interface pulls the band's particles
+  //             together, and the background pressure must hold them apart.
+  //  Curvature: the continuum surface force alpha kappa gradC_l (Brackbill, Kothe & Zemach
+  //             1992), kappa = -div n from the normals of both phases (SurfaceTension.hpp,
+  //             curvatureForces): a force normal to the interface only, no tension in the band.
+  // A free surface (gas: none) always takes the curvature form.
+  enum class Form { Stress, Curvature } form = Form::Stress;
 };
 
 // How the contact angle is imposed at walls (method.md 2). Needs surface tension.
@@ -180,14 +190,22 @@ struct WettingProps {
   double youngAngle(double alphaLG) const { return std::acos((alphaSG - alphaSL) / alphaLG); }
 };
 
-// A velocity field given to the liquid at a time (gas set to rest): the divergence-free
-// mode-2 field of paper eq. 14 (with the sign of V_y fixed, see method.md 5, case rod).
+// A velocity field given to the fluids at a time (at_time), for the oscillating drop:
+//  Eq14:       the divergence-free mode-2 field of paper eq. 14 (with the sign of V_y fixed, see
+//              method.md 5, case rod) in the liquid, the gas set to rest: it excites mode 2 and
+//              others (6, 10, ...), and its vorticity and the gas's shear layer decay beside it.
+//  Mode2Exact: the exact linear normal mode 2 of the two viscous fluids (DropModes.hpp,
+//              dropModeField) in both, its interface r = R + eta(t) cos(2 theta) with eta(0) = 0
+//              and eta's amplitude `amplitude` R: nothing but the mode is excited, to linear order.
 struct VelocityField {
   bool on = false;
-  double V0 = 0.0, r0 = 0.0;
+  enum class Type { Eq14, Mode2Exact } type = Type::Eq14;
+  double V0 = 0.0, r0 = 0.0;          // Eq14
+  double amplitude = 0.0;             // Mode2Exact: the interface's amplitude over R
+  DropModeField mode;                 // Mode2Exact, for the drop's radius and both fluids
   Vec2 center = Vec2::Zero();
   double atTime = 0.0;
-  Vec2 operator()(const Vec2& p) const;
+  Vec2 operator()(const Vec2& p, int phase) const;
 };
 
 // The most particles (fluid lattice sites, walls not counted) a scene may ask for: a guard

@@ -56,7 +56,7 @@ struct SolverState {
 //  - the number density by the continuity equation with delta-SPH's diffusion
 //    (advanceNumberDensity); the summation only measures how full each support is (fill);
 //  - surface tension in the CSF form at the liquid's surface (SurfaceTension.hpp,
-//    freeSurfaceNormals / freeSurfaceForces) on the particles whose support is less than
+//    freeSurfaceNormals / curvatureForces) on the particles whose support is less than
 //    kFreeSurfaceFillCut full: the outermost one or two layers;
 //  - the pressure: no background (the outside is at p = 0); where p < 0 inside the liquid the
 //    tensile-instability control of Sun et al. (2018) and Monaghan's (2000) artificial stress

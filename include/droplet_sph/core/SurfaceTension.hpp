@@ -31,7 +31,7 @@ size_t computeSurfaceStress(const PairList& pairs, const PairCoefficients& alpha
 // carry a tension (p ~ -alpha |gradC| there) and pairs up (the tensile instability; measured:
 // the Laplace drop's surface clumps in pairs and the drop stays square). The free surface
 // takes the curvature form instead (CSF, Brackbill et al. 1992, as in Morris 2000), in three
-// steps:
+// steps (the last, curvatureForces, also the two-phase curvature form's):
 //
 // freeSurfaceNormals: the colour gradient toward the empty outside from the support's deficit.
 // A full support sums to sum_j F_ij e_ij / sigma_j^2 ~ 0, so the outside's share is minus that
@@ -46,15 +46,19 @@ void freeSurfaceNormals(const PairList& pairs, double h, size_t nRows, const std
 // band; the outside's half is missing), 0.463 for the quintic at h = dx and a cut of 0.97 (the
 // outermost row only), 0.496 at h = 1.3 dx (two rows).
 double freeSurfaceBand(const Kernel& kernel, double dx, double sigma0, double fillCut);
-// freeSurfaceForces (after any eq. 12 correction of the normals, and with the ghosts' gradC
-// set): the curvature kappa_i = div n along the surface, the least-squares slope of n . t_i
-// over the neighbours with a normal (weights V_j |F_ij| / r_ij, t_i the tangent) - a fit along
-// the band needs no correction for its missing support - clamped to |kappa| <= 1 / dx, and
-// the force on each particle, volume 1 / sigma_i (the CSF force alpha kappa delta n),
-//   f_i = -alpha' kappa_i gradC_i / sigma_i,   alpha' = alpha / freeSurfaceBand (the argument),
-// so that a flat surface's band carries exactly alpha. Returns the number of surface particles.
-size_t freeSurfaceForces(const PairList& pairs, double alpha, double dx, size_t nRows, const ParticleSet& ps,
-                         std::vector<Vec2>& force);
+// curvatureForces, the continuum surface force of either form's curvature (after any eq. 12
+// correction of the normals, and with the ghosts' gradC set): with n the outward normal (from
+// the liquid into the gas) of every fluid particle with a colour gradient, of either phase,
+// the curvature kappa_i = div n along the surface, the least-squares slope of n . t_i over the
+// neighbours with a normal (weights V_j |F_ij| / r_ij, t_i the tangent) - a fit along the band
+// needs no correction for its missing support - clamped to |kappa| <= 1 / dx, and the force
+// on each particle, volume 1 / sigma_i (Brackbill et al.'s alpha kappa delta, toward the liquid),
+//   f_i = -alpha' kappa_i |gradC_i| n_i / sigma_i,
+// with alpha' = alpha for two phases, whose band's |gradC| integrates to 1 across a flat
+// interface, and alpha / freeSurfaceBand at a free surface, so that its half band carries
+// exactly alpha. Returns the number of surface particles.
+size_t curvatureForces(const PairList& pairs, double alpha, double dx, size_t nRows, const ParticleSet& ps,
+                       std::vector<Vec2>& force);
 
 // Pi from a colour gradient and a unit normal: alpha |gradC| (c I - n n), with c = 1 the
 // tensor of Lafaurie et al. (J. Comput. Phys. 113, 1994) and c = 1/d that of Hu & Adams (2006;
