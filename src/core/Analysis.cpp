@@ -62,6 +62,63 @@ Oscillation analyseOscillation(const std::vector<double>& t, const std::vector<d
   return o;
 }
 
+DampedCosine fitDampedCosine(const std::vector<double>& t, const std::vector<double>& x, double t0, double t1,
+                             double omega, double gamma) {
+  DampedCosine out;
+  std::vector<double> tt, xx;
+  for (size_t k = 0; k < t.size(); ++k)
+    if (t[k] >= t0 && t[k] <= t1) tt.push_back(t[k] - t0), xx.push_back(x[k]);
+  const int m = static_cast<int>(tt.size());
+  if (m < 8) return out;
+  // Start: a, b, c linear at the given omega and gamma (x = e (a cos + b sin) + c).
+  Eigen::MatrixXd L(m, 3);
+  Eigen::VectorXd y = Eigen::Map<const Eigen::VectorXd>(xx.data(), m);
+  for (int k = 0; k < m; ++k) {
+    const double e = std::exp(-gamma * tt[k]);
+    L.row(k) << e * std::cos(omega * tt[k]), e * std::sin(omega * tt[k]), 1.0;
+  }
+  const Eigen::Vector3d abc = L.colPivHouseholderQr().solve(y);
+  // p = (A, gamma, omega, phi, c): a cos + b sin = A cos(omega t + phi) with A cos phi = a, -A sin phi = b.
+  Eigen::Matrix<double, 5, 1> p;
+  p << std::hypot(abc(0), abc(1)), gamma, omega, std::atan2(-abc(1), abc(0)), abc(2);
+  auto residual = [&](const Eigen::Matrix<double, 5, 1>& q, Eigen::VectorXd& r, Eigen::MatrixXd* J) {
+    r.resize(m);
+    if (J) J->resize(m, 5);
+    for (int k = 0; k < m; ++k) {
+      const double e = std::exp(-q(1) * tt[k]), c = std::cos(q(2) * tt[k] + q(3)), s = std::sin(q(2) * tt[k] + q(3));
+      r(k) = q(0) * e * c + q(4) - xx[k];
+      if (J) J->row(k) << e * c, -tt[k] * q(0) * e * c, -tt[k] * q(0) * e * s, -q(0) * e * s, 1.0;
+    }
+    return r.squaredNorm();
+  };
+  Eigen::VectorXd r, rTry;
+  Eigen::MatrixXd J;
+  double cost = residual(p, r, &J), lambda = 1e-3;
+  for (int it = 0; it < 200; ++it) {
+    const Eigen::Matrix<double, 5, 5> JtJ = J.transpose() * J;
+    const Eigen::Matrix<double, 5, 1> g = J.transpose() * r;
+    Eigen::Matrix<double, 5, 5> A = JtJ;
+    A.diagonal() += lambda * JtJ.diagonal();
+    const Eigen::Matrix<double, 5, 1> step = A.ldlt().solve(-g);
+    const Eigen::Matrix<double, 5, 1> q = p + step;
+    const double costTry = residual(q, rTry, nullptr);
+    if (costTry < cost) {
+      const bool done = cost - costTry <= 1e-14 * cost || step.cwiseAbs().maxCoeff() <= 1e-12 * p.cwiseAbs().maxCoeff();
+      p = q, cost = residual(p, r, &J), lambda = std::max(lambda / 10, 1e-12);
+      if (done) {
+        out.period = 2 * kPi / std::abs(p(2));
+        out.dampingRate = p(1);
+        return out;
+      }
+    } else {
+      lambda *= 10;
+      if (lambda > 1e12) break;  // no step lowers the cost: at the minimum to round-off
+    }
+  }
+  if (lambda > 1e12) out.period = 2 * kPi / std::abs(p(2)), out.dampingRate = p(1);
+  return out;
+}
+
 Cap exactCap(double area, double theta) {
   const double R = std::sqrt(area / (theta - std::sin(theta) * std::cos(theta)));
   return {R, 2 * R * std::sin(theta), R * (1 - std::cos(theta))};
@@ -415,6 +472,17 @@ std::vector<std::pair<std::string, double>> caseMetrics(const Scene& scene,
     const Oscillation com = analyseOscillation(t, xc, start, window);
     const Oscillation axis = analyseOscillation(t, ax, start, window);
     m.push_back({"period", mode.period});
+    // The damped cosine through the quadrupole moment from 0.1 after the kick over three
+    // periods of the exact theory (the summary's extrema-based `damping_rate` takes the last
+    // sample as the rest value, which a drifting mean biases).
+    if (viscous) {
+      const double T = 2 * kPi / exact.imag(), from = start + 0.1;
+      if (history.back().time >= from + 3 * T) {
+        const DampedCosine fit = fitDampedCosine(t, shape, from, from + 3 * T, exact.imag(), -exact.real());
+        m.push_back({"period_fit", fit.period});
+        m.push_back({"damping_rate_fit", fit.dampingRate});
+      }
+    }
     m.push_back({"period_exact", 2 * kPi / w0});  // inviscid mode 2
     m.push_back({"period_viscous_theory", 2 * kPi / exact.imag()});  // dropModeExact
     m.push_back({"period_irrotational_theory", dampedPeriod(w0, gamma)});

@@ -1,6 +1,7 @@
 #include "droplet_sph/core/Wetting.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <utility>
@@ -477,12 +478,23 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
   auto volume = [&](size_t i) { return ps.m[i] / scene_.phases[ps.phase[i]].rho0; };
   std::vector<double> massW(nl, 0.0), volumeW(nl, 0.0);
   std::vector<Vec2> normalW(nl, Vec2::Zero());
+  std::vector<std::array<double, 5>> fitW(nl, {0, 0, 0, 0, 0});
   const bool curvature = scene_.surfaceTension.form == SurfaceTensionProps::Form::Curvature;
   auto visit = [&](size_t i) {
     nearLines(i, [&](size_t l, double W) {
       massW[l] += ps.m[i] * W;
       volumeW[l] += volume(i) * W;
-      if (curvature && ps.phase[i] == kLiquid) normalW[l] += W * ps.gradC[i];
+      if (curvature && ps.phase[i] == kLiquid) {
+        normalW[l] += W * ps.gradC[i];
+        const double g = ps.gradC[i].norm();
+        if (g > 0.0) {
+          const Vec2 n = ps.gradC[i] / g;
+          const double th = std::atan2(n.dot(lines_[l].towardGas), n.dot(lines_[l].wallNormal));
+          const double d = (ps.r[i] - lines_[l].point).norm(), w = W * g;
+          auto& a = fitW[l];
+          a[0] += w, a[1] += w * d, a[2] += w * d * d, a[3] += w * th, a[4] += w * d * th;
+        }
+      }
     });
   };
   for (size_t i = 0; i < ps.nFluid; ++i) visit(i);
@@ -490,13 +502,19 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
   // The curvature form (at a free surface always) has no stress pairs with the walls and
   // leaves out the interface's own pull at its end, alpha t along the interface; its part along
   // the wall, -alpha cos(theta_act) t_gas, goes in beside Young's force (the contact-line force
-  // of Huber et al. 2016): alpha (cos theta_l - cos theta_act) t_gas, theta_act from the
-  // liquid's normals within a kernel support of x_l (n = n_wall cos theta + t_gas sin theta),
-  // weighted by W(|r_i - x_l|) |gradC_i|.
+  // of Huber et al. 2016): alpha (cos theta_l - cos theta_act) t_gas. theta_act is the angle of
+  // the liquid's normals within a kernel support of x_l (n = n_wall cos theta + t_gas sin theta)
+  // extrapolated to the line: the intercept of the least-squares line theta_i = theta_act + k d_i,
+  // d_i = |r_i - x_l|, weights W(d_i) |gradC_i| (the normals up a curved interface turn with it,
+  // so their mean is not the line's angle); their mean where the fit is singular.
   if (curvature)
     for (size_t l = 0; l < nl; ++l) {
       const Vec2& n = normalW[l];
-      const double cosAct = n.squaredNorm() > 0.0 ? n.normalized().dot(lines_[l].wallNormal) : std::cos(lineTheta_[l]);
+      const auto& a = fitW[l];
+      const double det = a[0] * a[2] - a[1] * a[1];
+      const double cosAct = det > 1e-12 * a[0] * a[2]   ? std::cos((a[2] * a[3] - a[1] * a[4]) / det)
+                            : n.squaredNorm() > 0.0 ? n.normalized().dot(lines_[l].wallNormal)
+                                                    : std::cos(lineTheta_[l]);
       young[l] = alpha * (std::cos(lineTheta_[l]) - cosAct) * lines_[l].towardGas;
     }
   // Young's force as an acceleration, the traction as a force density: both depend only on

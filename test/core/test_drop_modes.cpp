@@ -98,3 +98,26 @@ TEST(DropModes, TheExactModesFieldMeetsTheInterfaceConditions) {
   // Overdamped or inviscid: no mode, NaN.
   EXPECT_TRUE(std::isnan(dropModeField(2, 1.0, 1.0, 0.0, 1.0, 0.01, R).s.real()));
 }
+
+TEST(DropModes, TheDampedCosineFitRecoversPeriodAndDamping) {
+  // A damped cosine with an offset, sampled as the recorder does (every 0.002), started from
+  // guesses 5% off: the fit returns the exact period and rate (1e-8: the iteration's stop).
+  std::vector<double> t, x;
+  const double T = 0.3208, gamma = 2.028, w = 2 * kPi / T;
+  for (double s = 0.0; s <= 1.5; s += 0.002) {
+    t.push_back(s);
+    x.push_back(0.01 + 0.05 * std::exp(-gamma * s) * std::cos(w * s + 0.7));
+  }
+  const DampedCosine exact = fitDampedCosine(t, x, 0.4, 1.4, 1.05 * w, 0.95 * gamma);
+  EXPECT_NEAR(exact.period / T, 1.0, 1e-8);
+  EXPECT_NEAR(exact.dampingRate / gamma, 1.0, 1e-8);
+  // With a second, faster mode of a tenth of the amplitude (mode 6 of the kick, say) the fit
+  // still reads mode 2 to within 1% in period and 10% in rate; a fit that does not iterate
+  // (the starting guesses) would be 5% off in both.
+  for (size_t k = 0; k < t.size(); ++k) x[k] += 0.005 * std::exp(-4 * gamma * t[k]) * std::cos(3.2 * w * t[k]);
+  const DampedCosine two = fitDampedCosine(t, x, 0.4, 1.4, 1.05 * w, 0.95 * gamma);
+  EXPECT_NEAR(two.period / T, 1.0, 0.01);
+  EXPECT_NEAR(two.dampingRate / gamma, 1.0, 0.1);
+  // Too few samples: NaN.
+  EXPECT_TRUE(std::isnan(fitDampedCosine(t, x, 0.4, 0.41, w, gamma).period));
+}

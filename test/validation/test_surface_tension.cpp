@@ -77,8 +77,10 @@ time: {dt: adaptive, end: 3}
   // and nothing moves from the start (measured |v| 1e-13, round-off). The paper's tensor's
   // normal stress -alpha |gradC| / 2 makes an acoustic transient as the pressure adjusts to it
   // (measured 2.2e-3 -> 9.3e-6 and dp 2.0e-3): it must decay by more than 100x.
-  for (const char* tensor : {"lafaurie", "hu_adams"}) {
-    Solver s(loadSceneText(yaml, {{"surface_tension.tensor", tensor}}));
+  // The curvature form: kappa fitted along a flat band is zero up to round-off, so no force.
+  for (const char* tensor : {"lafaurie", "hu_adams", "curvature"}) {
+    const bool curvature = std::string(tensor) == "curvature";
+    Solver s(loadSceneText(yaml, {{curvature ? "surface_tension.form" : "surface_tension.tensor", tensor}}));
     ASSERT_GT(s.interfaceParticles(), 0u);  // the interface carries stress: not vacuous
     auto state = [&] {
       const ParticleSet& ps = s.particles();
@@ -125,6 +127,31 @@ TEST(SurfaceTension, OscillatingRodPeriod) {
   EXPECT_LT(std::abs(m["period"] / m["period_viscous_theory"] - 1), 0.04);
   EXPECT_LT(std::abs(m["damping_rate"] / m["damping_rate_theory"] - 1), 0.30);
   EXPECT_GT(m["amplitude"], 0.004);  // the drop was really set oscillating (paper: 0.012)
+}
+
+TEST(SurfaceTension, OscillatingRodErrorsFallAtEachRefinement) {
+  // rod_free.yaml (its exact normal mode 2 at t = 0.3, mu 0.01) at 0.5/20, 30, 45: the damped
+  // cosine's period and damping rate against the exact theory for the lattice area's radius.
+  // Measured +8.3, +3.6, +1.4% and -38.6, -20.8, -8.9% (bench/rod_convergence.sh, whose fit
+  // is the same): each step must cut the error by 1.5x at least (an observed order of 1 at
+  // the dx ratio 1.5; measured 2.1-2.3 in period and 1.5-2.1 in damping) with its sign kept.
+  // Past 0.5/45 the damping's error changes sign near 0.5/65 and grows (docs/convergence.md):
+  // this check holds the coarse end, where a change that slows convergence shows first.
+  double lastPeriod = 0.0, lastDamping = 0.0;
+  for (const char* dx : {"0.5/20", "0.5/30", "0.5/45"}) {
+    auto m = test::runCaseMetrics(scene("rod_free.yaml", {{"resolution.dx", dx}}));
+    const double ePeriod = m["period_fit"] / m["period_viscous_theory_lattice"] - 1;
+    const double eDamping = m["damping_rate_fit"] / m["damping_rate_theory_lattice"] - 1;
+    std::cout << "rod_free " << dx << ": period " << m["period_fit"] << " (error " << ePeriod << "), damping "
+              << m["damping_rate_fit"] << " (error " << eDamping << ")\n";
+    if (lastPeriod != 0.0) {
+      EXPECT_GT(ePeriod * lastPeriod, 0.0) << dx << ": the period's error changed sign";
+      EXPECT_GT(eDamping * lastDamping, 0.0) << dx << ": the damping's error changed sign";
+      EXPECT_LT(std::abs(ePeriod), std::abs(lastPeriod) / 1.5) << dx;
+      EXPECT_LT(std::abs(eDamping), std::abs(lastDamping) / 1.5) << dx;
+    }
+    lastPeriod = ePeriod, lastDamping = eDamping;
+  }
 }
 
 // The same drop modelled whole (no symmetry planes, the whole 1 x 1 box)

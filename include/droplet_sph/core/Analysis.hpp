@@ -4,6 +4,7 @@
 #include <cmath>
 #include <complex>
 #include <deque>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +29,16 @@ struct Oscillation {
 };
 Oscillation analyseOscillation(const std::vector<double>& t, const std::vector<double>& x,
                                double tStart, double window, double minFraction = 0.05);
+
+// The least-squares damped cosine x(t) = c + A exp(-gamma t) cos(omega t + phi) through the
+// samples with t0 <= t <= t1 (time from t0), by Levenberg-Marquardt from the given omega and
+// gamma (A, phi and c first from the linear least squares at those). period = 2 pi / omega;
+// NaN where fewer than 8 samples lie in the window or the iteration does not converge.
+struct DampedCosine {
+  double period = std::numeric_limits<double>::quiet_NaN(), dampingRate = period;
+};
+DampedCosine fitDampedCosine(const std::vector<double>& t, const std::vector<double>& x, double t0, double t1,
+                             double omega, double gamma);
 
 // The exact 2D equilibrium of a drop of area A at angle theta (radians), no gravity: an arc
 // of radius R meeting the wall(s) at theta. `wetted` is the length of wall it covers (what
