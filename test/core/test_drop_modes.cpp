@@ -61,7 +61,8 @@ TEST(DropModes, TheExactModesFieldMeetsTheInterfaceConditions) {
   const double R = 0.1875, A = 0.03;
   const DropModeField f = dropModeField(2, 1.0, 1.0, 0.01, 1.0, 0.01, R);
   ASSERT_TRUE(std::isfinite(f.s.real()));
-  EXPECT_EQ(f.s, dropModeExact(2, 1.0, 1.0, 0.01, 1.0, 0.01, R));
+  // The same root as dropModeExact's (to its secant iteration's stop, 1e-10 of omega).
+  EXPECT_LT(std::abs(f.s - dropModeExact(2, 1.0, 1.0, 0.01, 1.0, 0.01, R)), 1e-9 * std::abs(f.s));
   const std::complex<double> eta0(0.0, A * R);
   // Kinematics: the interface moves with the fluid, u_r(R, 0) = Re(eta0 s) = -A R omega.
   const Vec2 at0 = f.velocity({R, 0.0}, true, eta0);
