@@ -8,7 +8,7 @@
 #  - the start: the exact linear normal mode 2 of the two viscous fluids (velocity_field type
 #    mode2_exact, both fluids) instead of eq. 14's field in the liquid alone with the gas at
 #    rest, which also excites modes 6, 10, ..., a vortical flow inside and a shear layer at the
-#    interface, so that no damped cosine fits it to better than a few percent;
+#    interface, all of which a damped cosine fitted to mode 2 reads too (docs/convergence.md);
 #  - the kernel and background of the convergence study (Wendland C4 at h = 2.4 dx,
 #    background 1.5 alpha / h: docs/convergence.md), and mu 0.01, whose damping
 #    (gamma / omega ~ 0.1) leaves several periods to read.
