@@ -94,28 +94,23 @@ DampedCosine fitDampedCosine(const std::vector<double>& t, const std::vector<dou
   Eigen::VectorXd r, rTry;
   Eigen::MatrixXd J;
   double cost = residual(p, r, &J), lambda = 1e-3;
-  for (int it = 0; it < 200; ++it) {
+  bool converged = false;
+  for (int it = 0; it < 200 && !converged; ++it) {
     const Eigen::Matrix<double, 5, 5> JtJ = J.transpose() * J;
-    const Eigen::Matrix<double, 5, 1> g = J.transpose() * r;
     Eigen::Matrix<double, 5, 5> A = JtJ;
     A.diagonal() += lambda * JtJ.diagonal();
-    const Eigen::Matrix<double, 5, 1> step = A.ldlt().solve(-g);
+    const Eigen::Matrix<double, 5, 1> step = A.ldlt().solve(-(J.transpose() * r));
     const Eigen::Matrix<double, 5, 1> q = p + step;
     const double costTry = residual(q, rTry, nullptr);
     if (costTry < cost) {
-      const bool done = cost - costTry <= 1e-14 * cost || step.cwiseAbs().maxCoeff() <= 1e-12 * p.cwiseAbs().maxCoeff();
+      converged = cost - costTry <= 1e-14 * cost || step.cwiseAbs().maxCoeff() <= 1e-12 * p.cwiseAbs().maxCoeff();
       p = q, cost = residual(p, r, &J), lambda = std::max(lambda / 10, 1e-12);
-      if (done) {
-        out.period = 2 * kPi / std::abs(p(2));
-        out.dampingRate = p(1);
-        return out;
-      }
     } else {
       lambda *= 10;
-      if (lambda > 1e12) break;  // no step lowers the cost: at the minimum to round-off
+      converged = lambda > 1e12;  // no step lowers the cost: at the minimum to round-off
     }
   }
-  if (lambda > 1e12) out.period = 2 * kPi / std::abs(p(2)), out.dampingRate = p(1);
+  if (converged) out.period = 2 * kPi / std::abs(p(2)), out.dampingRate = p(1);
   return out;
 }
 
@@ -472,17 +467,6 @@ std::vector<std::pair<std::string, double>> caseMetrics(const Scene& scene,
     const Oscillation com = analyseOscillation(t, xc, start, window);
     const Oscillation axis = analyseOscillation(t, ax, start, window);
     m.push_back({"period", mode.period});
-    // The damped cosine through the quadrupole moment from 0.1 after the kick over three
-    // periods of the exact theory (the summary's extrema-based `damping_rate` takes the last
-    // sample as the rest value, which a drifting mean biases).
-    if (viscous) {
-      const double T = 2 * kPi / exact.imag(), from = start + 0.1;
-      if (history.back().time >= from + 3 * T) {
-        const DampedCosine fit = fitDampedCosine(t, shape, from, from + 3 * T, exact.imag(), -exact.real());
-        m.push_back({"period_fit", fit.period});
-        m.push_back({"damping_rate_fit", fit.dampingRate});
-      }
-    }
     m.push_back({"period_exact", 2 * kPi / w0});  // inviscid mode 2
     m.push_back({"period_viscous_theory", 2 * kPi / exact.imag()});  // dropModeExact
     m.push_back({"period_irrotational_theory", dampedPeriod(w0, gamma)});
@@ -492,15 +476,24 @@ std::vector<std::pair<std::string, double>> caseMetrics(const Scene& scene,
     m.push_back({"damping_rate", mode.dampingRate});
     m.push_back({"damping_rate_theory", -exact.real()});
     m.push_back({"damping_rate_irrotational_theory", gamma});
-    // The same theory for the radius of the liquid's lattice area (sum m / rho0): the drop the
-    // lattice holds, whose area differs from pi R^2 by up to a few percent at coarse dx and in
-    // no order (period ~ R^(3/2), viscous damping ~ 1 / R^2).
     if (viscous) {
+      // The same theory for the radius of the liquid's lattice area (sum m / rho0): the drop
+      // the lattice holds, whose area differs from pi R^2 by up to a few percent at coarse dx
+      // and in no order (period ~ R^(3/2), viscous damping ~ 1 / R^2).
       const double Rl = std::sqrt(mirrorFactor(scene, *drop) * history.front().liquidArea / kPi);
       const std::complex<double> lattice = dropModeExact(2, alpha, in.rho0, in.mu, out.rho0, out.mu, Rl);
       m.push_back({"radius_lattice", Rl});
       m.push_back({"period_viscous_theory_lattice", 2 * kPi / lattice.imag()});
       m.push_back({"damping_rate_theory_lattice", -lattice.real()});
+      // The damped cosine through the quadrupole moment from 0.1 after the kick over three
+      // periods of the exact theory (the extrema-based `damping_rate` takes the last sample as
+      // the rest value, which a drifting mean biases).
+      const double T = 2 * kPi / exact.imag(), from = start + 0.1;
+      if (history.back().time >= from + 3 * T) {
+        const DampedCosine fit = fitDampedCosine(t, shape, from, from + 3 * T, exact.imag(), -exact.real());
+        m.push_back({"period_fit", fit.period});
+        m.push_back({"damping_rate_fit", fit.dampingRate});
+      }
     }
     m.push_back({"amplitude", com.amplitude});
     m.push_back({"amplitude_half_range", com.halfRange});

@@ -79,7 +79,7 @@ TEST(DropModes, TheExactModesFieldMeetsTheInterfaceConditions) {
   // Divergence-free on both sides (central differences, step 1e-5 R: their error ~1e-10 of
   // |u| / R, against 1 for a field that is not).
   const double e = 1e-5 * R;
-  for (const Vec2 d : {Vec2(0.3 * R, 0.5 * R), Vec2(0.9 * R, 0.2 * R), Vec2(1.2 * R, 0.7 * R), Vec2(2.5 * R, 1.0 * R)}) {
+  for (const Vec2& d : {Vec2(0.3 * R, 0.5 * R), Vec2(0.9 * R, 0.2 * R), Vec2(1.2 * R, 0.7 * R), Vec2(2.5 * R, 1.0 * R)}) {
     const bool inner = d.norm() < R;
     const double div = (f.velocity(d + Vec2(e, 0), inner, eta0).x() - f.velocity(d - Vec2(e, 0), inner, eta0).x() +
                         f.velocity(d + Vec2(0, e), inner, eta0).y() - f.velocity(d - Vec2(0, e), inner, eta0).y()) /

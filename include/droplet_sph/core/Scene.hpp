@@ -8,9 +8,9 @@
 #include <utility>
 #include <vector>
 
+#include "droplet_sph/core/DropModes.hpp"
 #include "droplet_sph/core/Kernels.hpp"
 #include "droplet_sph/core/Surface.hpp"
-#include "droplet_sph/core/DropModes.hpp"
 #include "droplet_sph/core/Types.hpp"
 
 namespace droplet_sph {
