@@ -483,6 +483,9 @@ Scene buildScene(const YAML::Node& root) {
     s.hOverDx = r.number("h_over_dx", 1.0, 0.5, 5.0);
     s.sortInterval = static_cast<int>(r.number("sort_interval", 100.0, 1, 1e6));
     s.skin = r.number("skin", 0.05, 0, 1);
+    s.backgroundForce = r.text("background_force", std::string("momentum"), {"momentum", "transport"}) == "transport"
+                            ? Scene::BackgroundForce::Transport
+                            : Scene::BackgroundForce::Momentum;
     r.rejectUnknown();
     // The particles sit on one lattice, walls included: each side must hold whole cells.
     for (const auto& [name, length] : {std::pair<const char*, double>{"width", s.width()}, {"height", s.height()}})
@@ -642,6 +645,16 @@ Scene buildScene(const YAML::Node& root) {
       throw SceneError("scene: phases." + std::string(phaseName(phase)) + ".background = 'auto': needs surface_tension (auto is " +
                        num(kAutoBackground) + " alpha / h); give a number >= 0 instead");
     *b = kAutoBackground * s.surfaceTension.alpha / s.h();
+  }
+  if (s.backgroundForce == Scene::BackgroundForce::Transport) {
+    const YAML::Node key = top.child("resolution")["background_force"];
+    if (s.freeSurface)
+      fail("resolution.background_force", key, "needs two phases (gas: none has no background pressure)");
+    const double bl = s.phases[kLiquid].background, bg = s.phases[kGas].background;
+    if (s.phases[kLiquid].present && s.phases[kGas].present && bl != bg)
+      fail("resolution.background_force", key,
+           "needs one background pressure for both phases (phases.liquid.background = " + num(bl) +
+               ", phases.gas.background = " + num(bg) + ")");
   }
   if (top.has("wetting")) {
     MapReader w(top.child("wetting"), "wetting");

@@ -400,6 +400,7 @@ Solver::Moved Solver::move(double kick, double drift) {
   const Scene& s = scene_;
   const double lo[2] = {s.xmin, s.ymin}, hi[2] = {s.xmax, s.ymax};
   const size_t nF = ps_.nFluid;
+  const bool transport = s.backgroundForce == Scene::BackgroundForce::Transport;
   size_t bad = nF, reflected = 0;
   double vmax2 = 0.0;
 #pragma omp parallel for schedule(static) reduction(min : bad) reduction(max : vmax2) reduction(+ : reflected)
@@ -409,7 +410,8 @@ Solver::Moved Solver::move(double kick, double drift) {
     vmax2 = std::max(vmax2, v.squaredNorm());
     if (drift == 0.0) continue;
     Vec2& r = ps_.r[i];
-    r += drift * v;
+    // The transport velocity (Scene::BackgroundForce): v + dt/2 a_b, the drift being dt.
+    r += drift * (transport ? Vec2(v + 0.5 * drift * transportAcc_[i]) : v);
     // A symmetry plane mirrors a particle that crossed it (its own image), its normal velocity
     // reversed. A wall is impermeable: its pressure (extrapolateWalls) is a smooth force, not a
     // barrier, and a particle that has reached the wall's first particle layer, half a dx
@@ -713,10 +715,16 @@ void Solver::computeAccelerations() {
   const size_t n = ps_.size();
   invS2_.resize(n);
   pTerm_.resize(n);
+  // With the transport-velocity form the momentum takes p - b (one b for both phases, Scene)
+  // and b's pair force goes to the particles' drift instead (transportAcc_, used by move).
+  const bool transport = scene_.backgroundForce == Scene::BackgroundForce::Transport;
+  const double bMomentumOff = transport ? scene_.phases[kLiquid].background : 0.0;
+  if (transport) transportAcc_.resize(ps_.nFluid);
+  Vec2* __restrict transportAcc = transport ? transportAcc_.data() : nullptr;
 #pragma omp parallel for schedule(static)
   for (size_t k = 0; k < n; ++k) {
     invS2_[k] = 1.0 / (ps_.sigma[k] * ps_.sigma[k]);
-    pTerm_[k] = ps_.p[k] * invS2_[k];
+    pTerm_[k] = (ps_.p[k] - bMomentumOff) * invS2_[k];
   }
   // A free surface has no background pressure to keep the liquid in compression. Against the
   // tensile instability where p < 0: Sun et al.'s (2018) control (below) and Monaghan's (2000)
@@ -767,11 +775,12 @@ void Solver::computeAccelerations() {
     const Vec2 ri = r[i], vi = v[i];
     const bool piI = stressPairs && hasPi[i];
     const Sym2 piTermI = Pi[i] * invS2i;
-    Vec2 force = Vec2::Zero(), stWallTan = Vec2::Zero();
+    Vec2 force = Vec2::Zero(), stWallTan = Vec2::Zero(), unitPressure = Vec2::Zero();
     for (uint32_t k = start[i]; k < start[i + 1]; ++k) {
       const int32_t j = nb[k];
       const double Fr = fr[k];
       const Vec2 dr = ri - r[j];
+      if (transportAcc) unitPressure += (invS2i + invS2[j]) * Fr * dr;
       double pair = pTermI + pTerm[j];
       if (tensile) {
         const double f = pairW[k] * invWdx, f2 = f * f;
@@ -793,6 +802,7 @@ void Solver::computeAccelerations() {
     if (csf) force += csf[i];
     ps_.a[i] = force / ps_.m[i] + g;
     if (wallTan) wallTan[i] = stWallTan;
+    if (transportAcc) transportAcc[i] = -bMomentumOff / ps_.m[i] * unitPressure;
   }
 }
 

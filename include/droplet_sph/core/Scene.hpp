@@ -232,6 +232,16 @@ struct Scene {
   // is rebuilt when a particle has moved half the skin since the last build, or after a
   // re-sort. 0: rebuilt every step. Results are the same to the bit for any skin.
   double skin = 0.05;
+  // Where the phases' background pressure b acts (`resolution.background_force`):
+  //  Momentum:  in the pressure of the momentum equation (p = p_EOS + b, paper eq. 7): its pair
+  //             force vanishes on a lattice and holds the particles there, but wherever they
+  //             disorder it does work, as a stiffness and a dissipation.
+  //  Transport: in the particles' transport velocity only (Adami, Hu & Adams 2013): the
+  //             momentum takes p - b, and the particles drift with v + dt/2 a_b,
+  //             a_b,i = -(b / m_i) sum_j (1/sigma_i^2 + 1/sigma_j^2) F_ij e_ij, so that b orders
+  //             them without a force on the flow (the A term, rho v (v_transport - v), of
+  //             second order in the drift, is left out).
+  enum class BackgroundForce { Momentum, Transport } backgroundForce = BackgroundForce::Momentum;
 
   std::array<BoundaryType, 4> boundary{BoundaryType::NoSlip, BoundaryType::NoSlip,
                                        BoundaryType::NoSlip, BoundaryType::NoSlip};

@@ -147,7 +147,8 @@ private:
     size_t firstInvalid;       // nFluid: every drifted particle valid (always so without a drift)
     double vmax2;              // max |v|^2 after the kick
   };
-  // A half step: v += kick a; if drift != 0, r += drift v, periodic wrap, symmetry planes, check.
+  // A half step: v += kick a; if drift != 0, r += drift v (the transport velocity with
+  // background_force: transport), periodic wrap, symmetry planes, check.
   Moved move(double kick, double drift);
   void advanceNumberDensity(double dt);  // gas: none - the continuity equation
   const char* invalidReason(const Vec2& r, const Vec2& v) const;  // non-finite or out: why; else nullptr
@@ -195,6 +196,9 @@ private:
   // Closure line_force, per fluid particle: the wall-parallel part of the surface-stress force
   // its wall neighbours exert (Wetting::applyLineForces takes its sum back at each line).
   std::vector<Vec2> wallTangentialStress_;
+  // resolution.background_force: transport - per fluid particle the background's
+  // acceleration a_b (computeAccelerations), which the drift adds as dt/2 a_b (move).
+  std::vector<Vec2> transportAcc_;
   double sigma0_ = 0.0;
   double freeSurfaceBand_ = 0.5;  // gas: none - freeSurfaceBand on this lattice
   double eta_[kNumPhases] = {0, 0, 0};
