@@ -3,15 +3,34 @@ particles per radius, for each drop and each reference radius (the body's, the l
 area's, the compressed area's), with the observed order (least-squares slope of log |error|
 on log dx over the resolutions after the first) and whether the error falls at each step.
     /usr/bin/python3 bench/laplace_convergence.py OUT N ...
+FROM=T averages each run's time series (run.h5) over t >= T instead of summary.json's window
+(the last 20% of the run), the compressed area's radius taken at each sample; sample the
+series finer than the box's acoustic period L / c0 (output.interval), or the mean aliases.
 """
 import json
+import math
 import os
 import sys
 
 from observed_order import slope
 
+RADIUS = {"large": 0.25, "small": 0.05}  # the scenes' drops
 REFS = [("pressure_jump_exact", "R of the body"), ("pressure_jump_exact_lattice", "R of the lattice area"),
         ("pressure_jump_exact_area", "R of the compressed area")]
+
+
+def window(s, h5, t_from, radius):
+    """summary.json's jump and compressed-area reference replaced by their means over t >= t_from."""
+    import h5py
+    with h5py.File(h5, "r") as f:
+        ts = f["timeseries"]
+        t, jump, area = ts["time"][:], ts["pressure_jump"][:], ts["liquid_area"][:]
+    keep = t >= t_from
+    alpha = s["pressure_jump_exact"] * radius
+    ratio = [j / (alpha * math.sqrt(math.pi / a)) for j, a in zip(jump[keep], area[keep])]
+    s = dict(s, pressure_jump=float(jump[keep].mean()))
+    s["pressure_jump_exact_area"] = s["pressure_jump"] / (sum(ratio) / len(ratio))
+    return s
 
 
 def main(out, ns):
@@ -22,7 +41,11 @@ def main(out, ns):
         for n in ns:
             p = os.path.join(out, "%s_n%d" % (drop, n), "summary.json")
             if os.path.exists(p):
-                rows.append((n, json.load(open(p))))
+                s = json.load(open(p))
+                if "FROM" in os.environ:
+                    s = window(s, os.path.join(out, "%s_n%d" % (drop, n), "run.h5"), float(os.environ["FROM"]),
+                               RADIUS[drop])
+                rows.append((n, s))
         if not rows:
             continue
         print("\n%s drop: jump and its error against alpha / R" % drop)
