@@ -2,7 +2,7 @@
 
 #include <algorithm>
 
-#include "droplet_sph/core/Analysis.hpp"
+#include "droplet_sph/core/CapGeometry.hpp"
 
 #include <yaml-cpp/yaml.h>
 
