@@ -1,5 +1,6 @@
 #include "droplet_sph/core/Analysis.hpp"
 
+#include "droplet_sph/core/CapGeometry.hpp"
 #include "droplet_sph/core/DynamicAngle.hpp"
 
 #include <Eigen/Dense>

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "droplet_sph/core/Analysis.hpp"
+#include "droplet_sph/core/CapGeometry.hpp"
 #include "droplet_sph/core/Types.hpp"
 
 using namespace droplet_sph;

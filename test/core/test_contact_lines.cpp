@@ -7,6 +7,7 @@
 
 #include "TestUtil.hpp"
 #include "droplet_sph/core/Analysis.hpp"
+#include "droplet_sph/core/CapGeometry.hpp"
 #include "droplet_sph/core/Diagnostics.hpp"
 #include "droplet_sph/core/Solver.hpp"
 #include "droplet_sph/core/Wetting.hpp"

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "droplet_sph/core/Analysis.hpp"
+#include "droplet_sph/core/CapGeometry.hpp"
 #include "droplet_sph/core/Scene.hpp"
 #include "droplet_sph/core/Solver.hpp"
 #include "droplet_sph/core/Wetting.hpp"

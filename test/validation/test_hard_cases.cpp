@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "../core/TestUtil.hpp"
+#include "droplet_sph/core/CapGeometry.hpp"
 
 using namespace droplet_sph;
 

@@ -9,7 +9,6 @@
 #include <utility>
 #include <vector>
 
-#include "droplet_sph/core/CapGeometry.hpp"
 #include "droplet_sph/core/Diagnostics.hpp"
 #include "droplet_sph/core/DropModes.hpp"
 #include "droplet_sph/core/Scene.hpp"
