@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numeric>
 
 #include "droplet_sph/core/Wetting.hpp"
 
@@ -345,6 +346,8 @@ Diagnostics measure(const Solver& solver) {
     d.thetaAdvancingDeg = solver.wetting().thetaAdvancing() * 180.0 / kPi;
     d.thetaRecedingDeg = solver.wetting().thetaReceding() * 180.0 / kPi;
     d.lineForceOnWalls = solver.wetting().wallReaction();
+    const std::vector<double>& shear = solver.wetting().lineWallShear();
+    if (!shear.empty()) d.lineWallShear = std::accumulate(shear.begin(), shear.end(), 0.0) / shear.size();
   }
   if (scene.wetting.model != WettingProps::Model::None) {
     d.contactLineSpeed = solver.wetting().lineSpeed();

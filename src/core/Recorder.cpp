@@ -127,6 +127,7 @@ void Recorder::writeRow(const Diagnostics& d) {
                            {"theta_r_deg", d.thetaRecedingDeg},
                            {"line_force_on_walls_x", d.lineForceOnWalls.x()},
                            {"line_force_on_walls_y", d.lineForceOnWalls.y()},
+                           {"line_wall_shear", d.lineWallShear},
                            {"spread_factor", d.spreadFactor},
                            {"spread_radius", d.spreadRadius},
                            {"drop_height", d.dropHeight},

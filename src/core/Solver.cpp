@@ -336,7 +336,7 @@ void Solver::evaluateForces() {
   computeAccelerations();
   lap(timings_.forces);
   if (scene_.surfaceTension.on && scene_.wetting.model == WettingProps::Model::Corrected)
-    wetting_.applyLineForces(ps_, kernel_, wallTangentialStress_);
+    wetting_.applyLineForces(ps_, kernel_, wallTangentialStress_, wallTangentialShear_);
   lap(timings_.wetting);
 }
 
@@ -708,8 +708,9 @@ void Solver::computeAccelerations() {
   const bool lineForce = scene_.wetting.model == WettingProps::Model::Corrected &&
                          scene_.wetting.closure == WettingProps::Closure::LineForce;
   const size_t nF = ps_.nFluid;
-  if (lineForce) wallTangentialStress_.resize(nF);  // every row writes its own below
+  if (lineForce) wallTangentialStress_.resize(nF), wallTangentialShear_.resize(nF);  // every row writes its own below
   Vec2* __restrict wallTan = lineForce ? wallTangentialStress_.data() : nullptr;
+  Vec2* __restrict wallShear = lineForce ? wallTangentialShear_.data() : nullptr;
   const Vec2* __restrict wallT = wallTangent_.data();
   // Per particle once rather than per pair: 1/sigma^2 and p/sigma^2.
   const size_t n = ps_.size();
@@ -775,7 +776,7 @@ void Solver::computeAccelerations() {
     const Vec2 ri = r[i], vi = v[i];
     const bool piI = stressPairs && hasPi[i];
     const Sym2 piTermI = Pi[i] * invS2i;
-    Vec2 force = Vec2::Zero(), stWallTan = Vec2::Zero(), unitPressure = Vec2::Zero();
+    Vec2 force = Vec2::Zero(), stWallTan = Vec2::Zero(), shearWallTan = Vec2::Zero(), unitPressure = Vec2::Zero();
     for (uint32_t k = start[i]; k < start[i + 1]; ++k) {
       const int32_t j = nb[k];
       const double Fr = fr[k];
@@ -797,11 +798,16 @@ void Solver::computeAccelerations() {
         }
       }
       if (phase[j] == kSolid && !noSlip[j]) continue;  // free-slip wall: no viscous part
-      force += etaI[phase[j]] * (invS2i + invS2[j]) * Fr * (vi - v[j]);
+      const Vec2 viscous = etaI[phase[j]] * (invS2i + invS2[j]) * Fr * (vi - v[j]);
+      force += viscous;
+      if (wallShear && phase[j] == kSolid) {
+        const Vec2 t = wallT[j - nF];
+        shearWallTan += viscous.dot(t) * t;
+      }
     }
     if (csf) force += csf[i];
     ps_.a[i] = force / ps_.m[i] + g;
-    if (wallTan) wallTan[i] = stWallTan;
+    if (wallTan) wallTan[i] = stWallTan, wallShear[i] = shearWallTan;
     if (transportAcc) transportAcc[i] = -bMomentumOff / ps_.m[i] * unitPressure;
   }
 }

@@ -444,11 +444,23 @@ void Wetting::correctNormals(ParticleSet& ps) {
   }
 }
 
-void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::vector<Vec2>& wallTangential) {
+void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::vector<Vec2>& wallTangential,
+                              const std::vector<Vec2>& wallShear) {
   const WettingProps& wp = scene_.wetting;
   wallReaction_ = Vec2::Zero();
+  lineWallShear_.clear();
   if (wp.model != WettingProps::Model::Corrected || wp.closure != WettingProps::Closure::LineForce) return;
   const size_t nl = lines_.size();
+  // The walls' shear on the fluid, per line: the wall-parallel viscous force of the wall pairs
+  // of each fluid particle whose nearest wall carries a line, summed at its nearest line.
+  lineWallShear_.assign(nl, 0.0);
+  for (size_t i = 0; i < ps.nFluid && nl > 0; ++i) {
+    const Vec2& f = wallShear[i];
+    if (f.x() == 0.0 && f.y() == 0.0) continue;
+    const int k = nearestWall(walls_, ps.r[i]);
+    if (const ContactLine* cl = nearestLine(lines_, walls_, k, walls_[k].s(ps.r[i])))
+      lineWallShear_[cl - lines_.data()] += f.dot(cl->towardGas);
+  }
   const double support2 = kernel.support() * kernel.support(), alpha = scene_.surfaceTension.alpha;
   // Per line Young's force and the interface's traction on the wall there (S_l).
   std::vector<Vec2> young(nl), traction(nl, Vec2::Zero());

@@ -75,6 +75,35 @@ TEST(LineForce, TractionIsTakenBackByVolumeWhateverTheDensities) {
   }
 }
 
+TEST(LineForce, WallShearAtTheLineIsTheFloorsViscousForce) {
+  // A flow along the floor, u = U sin^2(pi (x - a) / (xmax - 2 a)) for a < x < xmax - a and zero
+  // elsewhere (a = two kernel supports): the symmetry plane's ghosts and the free-slip side and
+  // top see no viscous force, and the fluid-fluid viscous pairs are antisymmetric, so the change
+  // of the fluid's total force from mu to 2 mu is the no-slip floor's viscous force at mu - an
+  // independent path to the same number. The whole floor belongs to the one contact line:
+  // lineWallShear (toward the gas, +x) must equal it, and be negative (the floor drags a flow
+  // toward the gas back). Tolerance: round-off of sums of about 10^4 pair forces, relative 1e-9.
+  auto run = [](double mu, double& total) {
+    const std::string m = std::to_string(mu);
+    Solver solver(capScene(60, 60, {{"phases.liquid.mu", m}, {"phases.gas.mu", m}}));
+    const double a = 2.0 * solver.kernel().support(), xmax = solver.scene().xmax;
+    solver.setVelocity([&](const Vec2& r, int) {
+      const double x = r.x(), s = std::sin(kPi * (x - a) / (xmax - 2.0 * a));
+      return Vec2(x > a && x < xmax - a ? 0.1 * s * s : 0.0, 0.0);
+    });
+    const ParticleSet& ps = solver.particles();
+    total = 0.0;
+    for (size_t i = 0; i < ps.nFluid; ++i) total += ps.m[i] * ps.a[i].x();
+    EXPECT_EQ(solver.wetting().lineWallShear().size(), 1u);
+    return solver.wetting().lineWallShear().at(0);
+  };
+  double f1 = 0.0, f2 = 0.0;
+  const double shear = run(0.15, f1), shear2 = run(0.3, f2);
+  EXPECT_LT(shear, 0.0);
+  EXPECT_NEAR(shear, f2 - f1, 1e-9 * std::abs(f1) + 1e-12);
+  EXPECT_NEAR(shear2, 2.0 * shear, 1e-9 * std::abs(shear));  // linear in mu
+}
+
 TEST(LineForce, FullDropLinesCancel) {
   // A full cap (no symmetry plane): two lines whose forces are equal and opposite, so the
   // line forces add no momentum to the fluid (to round-off).

@@ -61,6 +61,8 @@ struct Diagnostics {
   double thetaAdvancingDeg = NAN;    // hysteresis laws: this step's advancing and receding angles
   double thetaRecedingDeg = NAN;     // (moved by eq. 16 under kistler_hysteresis), else NaN
   Vec2 lineForceOnWalls = Vec2::Zero();  // closure line_force: the walls' reaction (Wetting::wallReaction)
+  double lineWallShear = NAN;        // closure line_force: the walls' viscous force toward the gas at
+                                     // the lines, mean of the lines (Wetting::lineWallShear)
   double contactLineSpeed = NAN;     // d(first-layer base half-width)/dt, smoothed (Wetting::lineSpeed)
   double contactLineCapillaryNumber = NAN;  // mu_liquid U / alpha of that speed
   double spreadFactor = NAN;         // the base on the wall (lines moved to it, measureWetting) / initial drop diameter

@@ -196,6 +196,8 @@ private:
   // Closure line_force, per fluid particle: the wall-parallel part of the surface-stress force
   // its wall neighbours exert (Wetting::applyLineForces takes its sum back at each line).
   std::vector<Vec2> wallTangentialStress_;
+  // ... and of the viscous force they exert (the wall's shear; Wetting::lineWallShear).
+  std::vector<Vec2> wallTangentialShear_;
   // resolution.background_force: transport - per fluid particle the background's
   // acceleration a_b (computeAccelerations), which the drift adds as dt/2 a_b (move).
   std::vector<Vec2> transportAcc_;

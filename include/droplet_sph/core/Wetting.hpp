@@ -140,7 +140,10 @@ public:
   // no real particle). A fluid particle whose nearest wall has no line loses its wall-parallel
   // part on the spot (no line, no wall-parallel surface force). Call after the accelerations;
   // the walls take the reaction (wallReaction).
-  void applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::vector<Vec2>& wallTangential);
+  // wallShear: per fluid particle the wall-parallel viscous force of its wall pairs, summed per
+  // line as lineWallShear.
+  void applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::vector<Vec2>& wallTangential,
+                       const std::vector<Vec2>& wallShear);
   // Per contact line (as contactLines()): the theta_D applied there, radians. Under the
   // hysteresis laws the line force is a static friction: F_l = F_0 - k (u_l - u_0) with u the
   // line's position toward the gas, anchored where it last slipped and held inside
@@ -152,6 +155,12 @@ public:
   // (line forces and wall-parallel stress pairs, minus their total): momentum lost by the
   // fluid goes into the fixed walls.
   Vec2 wallReaction() const { return wallReaction_; }
+  // Per contact line (as contactLines(), closure line_force), this step: the walls' viscous
+  // wall-parallel force on the fluid whose nearest line it is, toward the gas. Young's force
+  // alone balances a line at rest only where this is zero: a steady flow along the wall near a
+  // line (a spurious current) drags on it, and the line rests where alpha cos(theta_act)
+  // balances Young's force plus that drag.
+  const std::vector<double>& lineWallShear() const { return lineWallShear_; }
   // The window of the hysteresis laws this step, radians: [receding, advancing] (under
   // kistler_hysteresis moved by the line speed, eq. 16 and its mirror); NaN for other laws.
   double thetaAdvancing() const { return thetaAdv_; }
@@ -207,6 +216,7 @@ private:
   std::vector<double> lineTheta_;
   std::vector<LineAnchor> anchors_;
   Vec2 wallReaction_ = Vec2::Zero();
+  std::vector<double> lineWallShear_;
 };
 
 }  // namespace droplet_sph
