@@ -715,6 +715,12 @@ Scene buildScene(const YAML::Node& root) {
     wp.wallStress = ws == "zero" ? WettingProps::WallStress::Zero
                     : ws == "colour" ? WettingProps::WallStress::Colour
                                      : WettingProps::WallStress::Mirror;
+    const std::string on = w.text("line_force_on", std::string("fluid"), {"fluid", "liquid"});
+    wp.lineForceOn = on == "liquid" ? WettingProps::LineForceOn::Liquid : WettingProps::LineForceOn::Fluid;
+    wp.lineForceReach = w.number("line_force_reach", on == "liquid" ? 2.0 : 1.0, 1, 3);
+    for (const char* key : {"line_force_on", "line_force_reach"})
+      if (w.has(key) && wp.closure != WettingProps::Closure::LineForce)
+        fail(w.key(key), w.child(key), "it sets where the line force acts: it needs closure: line_force");
     wp.bandScaling = w.flag("band_scaling", false);
     if (wp.bandScaling && wp.closure == WettingProps::Closure::LineForce)
       fail(w.key("band_scaling"), w.child("band_scaling"), "band scaling acts on eq. 12's normals: it needs closure: eq12");

@@ -478,12 +478,19 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
       total -= t;
     }
   }
-  // Each line within a kernel support of particle i, with W(|r_i - x_l|).
-  auto nearLines = [&](size_t i, auto&& f) {
+  // Each line within `reach` kernel supports of particle i, with W(|r_i - x_l| / reach).
+  auto nearLines = [&](size_t i, double reach, auto&& f) {
     for (size_t l = 0; l < nl; ++l) {
       const double d2 = (ps.r[i] - lines_[l].point).squaredNorm();
-      if (d2 < support2) f(l, kernel.W(std::sqrt(d2)));
+      if (d2 < support2 * reach * reach) f(l, kernel.W(std::sqrt(d2) / reach));
     }
+  };
+  // The particles that take the line forces (wetting.line_force_on): the fluid, or the liquid
+  // only, within line_force_reach supports.
+  const bool liquidOnly = wp.lineForceOn == WettingProps::LineForceOn::Liquid;
+  const double reach = wp.lineForceReach;
+  auto spread = [&](size_t i, auto&& f) {
+    if (!liquidOnly || ps.phase[i] == kLiquid) nearLines(i, reach, f);
   };
   // Per line the normalisations sum_j m_j W_j and sum_j V_j W_j (V_j = m_j / rho0 of j's
   // phase) and, in the curvature form, the liquid's normals sum_j W_j gradC_j; ghosts included.
@@ -493,10 +500,12 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
   std::vector<std::array<double, 5>> fitW(nl, {0, 0, 0, 0, 0});
   const bool curvature = scene_.surfaceTension.form == SurfaceTensionProps::Form::Curvature;
   auto visit = [&](size_t i) {
-    nearLines(i, [&](size_t l, double W) {
+    spread(i, [&](size_t l, double W) {
       massW[l] += ps.m[i] * W;
       volumeW[l] += volume(i) * W;
-      if (curvature && ps.phase[i] == kLiquid) {
+    });
+    if (curvature && ps.phase[i] == kLiquid)
+      nearLines(i, 1.0, [&](size_t l, double W) {
         normalW[l] += W * ps.gradC[i];
         const double g = ps.gradC[i].norm();
         if (g > 0.0) {
@@ -506,8 +515,7 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
           auto& a = fitW[l];
           a[0] += w, a[1] += w * d, a[2] += w * d * d, a[3] += w * th, a[4] += w * d * th;
         }
-      }
-    });
+      });
   };
   for (size_t i = 0; i < ps.nFluid; ++i) visit(i);
   for (size_t i = ps.ghostBegin(); i < ps.size(); ++i) visit(i);
@@ -538,7 +546,7 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
   }
   for (size_t i = 0; i < ps.nFluid; ++i) {
     Vec2 f = Vec2::Zero();
-    nearLines(i, [&](size_t l, double W) { f += W * (ps.m[i] * accel[l] - volume(i) * tractionPerVolume[l]); });
+    spread(i, [&](size_t l, double W) { f += W * (ps.m[i] * accel[l] - volume(i) * tractionPerVolume[l]); });
     ps.a[i] += f / ps.m[i];
     total += f;
   }

@@ -5,6 +5,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <utility>
+#include <vector>
 
 #include "TestUtil.hpp"
 
@@ -102,6 +104,40 @@ TEST(LineForce, WallShearAtTheLineIsTheFloorsViscousForce) {
   EXPECT_LT(shear, 0.0);
   EXPECT_NEAR(shear, f2 - f1, 1e-9 * std::abs(f1) + 1e-12);
   EXPECT_NEAR(shear2, 2.0 * shear, 1e-9 * std::abs(shear));  // linear in mu
+}
+
+TEST(LineForce, OnTheLiquidItLeavesTheGasAlone) {
+  // wetting.line_force_on: liquid spreads Young's force and the traction's take-back over the
+  // liquid within line_force_reach supports. Then the reach changes no gas particle's force
+  // (bit for bit) and the wall still takes exactly alpha cos(theta_D); with line_force_on:
+  // fluid the gas near the line takes a share, so a wider reach changes its forces. At
+  // theta_D = 20 the gas holds most of the support around the line.
+  auto forces = [](const char* on, const char* reach, Vec2& reaction) {
+    Solver solver(capScene(20, 20, {{"wetting.line_force_on", on}, {"wetting.line_force_reach", reach}}));
+    reaction = solver.wetting().wallReaction();
+    const ParticleSet& ps = solver.particles();
+    std::vector<Vec2> f(ps.nFluid);
+    for (size_t i = 0; i < ps.nFluid; ++i) f[i] = ps.m[i] * ps.a[i];
+    return std::make_pair(f, std::vector<int32_t>(ps.phase.begin(), ps.phase.begin() + ps.nFluid));
+  };
+  Vec2 r2, r3, rf1, rf2;
+  const auto [l2, phase] = forces("liquid", "2", r2);
+  const auto [l3, unused] = forces("liquid", "3", r3);
+  const auto [f1, unused1] = forces("fluid", "1", rf1);
+  const auto [f2, unused2] = forces("fluid", "2", rf2);
+  for (const Vec2& r : {r2, r3, rf1, rf2}) EXPECT_NEAR(r.x(), -std::cos(20 * kPi / 180), 1e-9);
+  double gasChangeLiquid = 0.0, gasChangeFluid = 0.0, liquidChange = 0.0;
+  for (size_t i = 0; i < phase.size(); ++i) {
+    if (phase[i] == kGas) {
+      gasChangeLiquid = std::max(gasChangeLiquid, (l3[i] - l2[i]).norm());
+      gasChangeFluid = std::max(gasChangeFluid, (f2[i] - f1[i]).norm());
+    } else {
+      liquidChange = std::max(liquidChange, (l3[i] - l2[i]).norm());
+    }
+  }
+  EXPECT_EQ(gasChangeLiquid, 0.0);
+  EXPECT_GT(liquidChange, 1e-4);  // the liquid's share of Young's force moves with the reach
+  EXPECT_GT(gasChangeFluid, 1e-4);
 }
 
 TEST(LineForce, FullDropLinesCancel) {

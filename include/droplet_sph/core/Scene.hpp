@@ -161,6 +161,14 @@ struct WettingProps {
   //             cos theta_act): zero at theta_D and restoring on both sides at every angle.
   //             Eq. 12 and band scaling are unused; wall_stress defaults to colour.
   enum class Closure { Eq12, LineForce } closure = Closure::Eq12;
+  // Which particles take the line force (closure line_force): Young's force and the traction
+  // it replaces act on the particles within line_force_reach kernel supports of the triple
+  // point, with W(r / reach). Fluid: both phases, one support. Liquid: the liquid only (two
+  // supports by default, where the liquid wedge of a small angle holds enough particles). At
+  // rest the two differ by the share of the gas: a force on the gas beside a no-slip wall is
+  // carried into the wall by a current along it (Wetting::lineWallShear), not to the line.
+  enum class LineForceOn { Fluid, Liquid } lineForceOn = LineForceOn::Fluid;
+  double lineForceReach = 1.0;
   double speedWindow = 0.0;
   bool normalCorrection = true;  // eq. 12 at contact-line particles
   bool gradCCorrection = true;   // eq. 13: wall particles take the colour of the extended profile
