@@ -126,7 +126,8 @@ public:
   // fluid particle i's. At each contact line l that part, summed over the fluid nearest to l
   // (S_l: the interface's traction on the wall at l), is taken back and the solid's own line
   // force put in its place, both spread over the fluid near the triple point x_l with the
-  // kernel: Young's force alpha cos(theta_l) t_gas by mass,
+  // kernel (wetting.line_force_on: liquid - over the liquid alone; line_force_reach R: with
+  // W(|r_i - x_l| / R) in place of W(|r_i - x_l|)): Young's force alpha cos(theta_l) t_gas by mass,
   //   a_i += alpha cos(theta_l) t_gas W(|r_i - x_l|) / sum_j m_j W(|r_j - x_l|),
   // and the traction by volume (V = m / rho0 of the phase), as the stress pairs put it there,
   //   f_i -= S_l V_i W(|r_i - x_l|) / sum_j V_j W(|r_j - x_l|),
