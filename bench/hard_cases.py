@@ -34,9 +34,10 @@ for name in cases:
     note = ""
     angle = "%.2f (%.0f)" % (s["contact_angle_fit_deg"], s["contact_angle_fit_deg_exact"]) \
         if s.get("contact_angle_fit_deg") is not None and "contact_angle_fit_deg_exact" in s else ""
-    spread = "%.4f (%.4f)" % (s["spread_factor"], s["spread_factor_exact"]) \
-        if s.get("spread_factor") is not None and "spread_factor_exact" in s else \
-        ("no base (%.4f)" % s["spread_factor_exact"] if "spread_factor_exact" in s else "")
+    spread = ""
+    if "spread_factor_exact" in s:  # a run whose line was lost at the end has no base
+        measured = "no base" if s.get("spread_factor") is None else "%.4f" % s["spread_factor"]
+        spread = "%s (%.4f)" % (measured, s["spread_factor_exact"])
     if name == "sessile90_long":
         span = t[-1] - 5.0
         early, late = (t >= 5) & (t < 5 + span / 10), t >= t[-1] - span / 10

@@ -451,27 +451,24 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
   lineWallShear_.clear();
   if (wp.model != WettingProps::Model::Corrected || wp.closure != WettingProps::Closure::LineForce) return;
   const size_t nl = lines_.size();
-  // The walls' shear on the fluid, per line: the wall-parallel viscous force of the wall pairs
-  // of each fluid particle whose nearest wall carries a line, summed at its nearest line.
-  lineWallShear_.assign(nl, 0.0);
-  for (size_t i = 0; i < ps.nFluid && nl > 0; ++i) {
-    const Vec2& f = wallShear[i];
-    if (f.x() == 0.0 && f.y() == 0.0) continue;
-    const int k = nearestWall(walls_, ps.r[i]);
-    if (const ContactLine* cl = nearestLine(lines_, walls_, k, walls_[k].s(ps.r[i])))
-      lineWallShear_[cl - lines_.data()] += f.dot(cl->towardGas);
-  }
   const double support2 = kernel.support() * kernel.support(), alpha = scene_.surfaceTension.alpha;
-  // Per line Young's force and the interface's traction on the wall there (S_l).
+  // Per line Young's force, the interface's traction on the wall there (S_l) and the walls'
+  // shear on the fluid (the wall-parallel viscous force of the wall pairs), each summed over
+  // the fluid particles whose nearest wall carries a line, at that particle's nearest line.
   std::vector<Vec2> young(nl), traction(nl, Vec2::Zero());
   for (size_t l = 0; l < nl; ++l) young[l] = alpha * std::cos(lineTheta_[l]) * lines_[l].towardGas;
+  lineWallShear_.assign(nl, 0.0);
   Vec2 total = Vec2::Zero();
   for (size_t i = 0; i < ps.nFluid; ++i) {
-    const Vec2& t = wallTangential[i];
-    if (t.x() == 0.0 && t.y() == 0.0) continue;
-    total += t;
+    const Vec2 &t = wallTangential[i], &shear = wallShear[i];
+    const bool hasT = t.x() != 0.0 || t.y() != 0.0;
+    if (!hasT && shear.x() == 0.0 && shear.y() == 0.0) continue;
     const int k = nearestWall(walls_, ps.r[i]);  // a wall exists: i has wall neighbours
-    if (const ContactLine* cl = nearestLine(lines_, walls_, k, walls_[k].s(ps.r[i]))) {
+    const ContactLine* cl = nearestLine(lines_, walls_, k, walls_[k].s(ps.r[i]));
+    if (cl) lineWallShear_[cl - lines_.data()] += shear.dot(cl->towardGas);
+    if (!hasT) continue;
+    total += t;
+    if (cl) {
       traction[cl - lines_.data()] += t;
     } else {
       ps.a[i] -= t / ps.m[i];
