@@ -103,6 +103,26 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
       if (layer[i - 1].phase == layer[i + 1].phase && layer[i].phase != layer[i - 1].phase &&
           layer[i].s - layer[i - 1].s < gap && layer[i + 1].s - layer[i].s < gap)
         layer[i].phase = layer[i - 1].phase;
+    // A run of liquid shorter than a kernel support, parted from a longer run of liquid by a
+    // gas gap shorter than a support, is a fragment of that run (a particle or two left on the
+    // wall by a film or shed by a fast line), not a drop: it has no contact lines of its own. Its
+    // lines would each take Young's whole force against a share of the traction (closure
+    // line_force) and kick the few particles around them.
+    std::vector<std::pair<size_t, size_t>> runs;  // [first, last + 1) of each run of one phase
+    for (size_t i = 0; i < layer.size(); ++i)
+      if (i == 0 || layer[i].phase != layer[i - 1].phase || layer[i].s - layer[i - 1].s > gap) runs.push_back({i, i + 1});
+      else runs.back().second = i + 1;
+    auto phaseOf = [&](size_t r) { return layer[runs[r].first].phase; };
+    auto length = [&](size_t r) { return layer[runs[r].second - 1].s - layer[runs[r].first].s + dx; };
+    auto touching = [&](size_t r) { return layer[runs[r + 1].first].s - layer[runs[r].second - 1].s <= gap; };  // r, r + 1
+    auto fragmentBeside = [&](size_t r, size_t gasRun, size_t other) {  // other: the liquid beyond gasRun
+      return phaseOf(gasRun) == kGas && length(gasRun) < band && phaseOf(other) == kLiquid && length(other) > length(r) &&
+             touching(std::min(r, gasRun)) && touching(std::min(gasRun, other));
+    };
+    for (size_t r = 1; r + 1 < runs.size(); ++r)
+      if (phaseOf(r) == kLiquid && length(r) < band &&
+          ((r >= 2 && fragmentBeside(r, r - 1, r - 2)) || (r + 2 < runs.size() && fragmentBeside(r, r + 1, r + 2))))
+        for (size_t i = runs[r].first; i < runs[r].second; ++i) layer[i].phase = kGas;
     size_t liquid = 0;
     for (size_t i = 0; i < layer.size(); ++i) {
       liquid += i < n && layer[i].phase == kLiquid;

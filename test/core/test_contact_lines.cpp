@@ -1,9 +1,12 @@
 // The wetted base along a wall from its contact lines (Wetting.hpp: baseExtent).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <iostream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "TestUtil.hpp"
 #include "droplet_sph/core/Analysis.hpp"
@@ -172,4 +175,35 @@ TEST(ContactLines, FeetOfAShortBaseDoNotCross) {
   EXPECT_GE(d.spreadRadius, 0.0);
   EXPECT_LE(2 * d.spreadRadius, hi - lo + 1e-12);
   EXPECT_LT(2 * d.spreadRadius, 0.1);
+}
+
+// A fragment is not a drop. On the first layer of a lattice cap (cap_static, 0.5/45, Wendland
+// C4 at h = 2.4 dx: a kernel support of 4.8 dx), two gas sites beyond the contact line are left
+// as a gap and the next `run` sites made liquid. A run of 2 dx, 2 dx from the drop, is a
+// fragment of the drop's run: no lines of its own, and the drop's line where it was. The same
+// run 6 dx away (a gap longer than a support), or a run of 6 dx (longer than a support), is
+// liquid of its own: two more lines, at its ends. Without the rule the first case has three
+// lines too.
+TEST(ContactLines, AFragmentBesideTheDropHasNoLinesOfItsOwn) {
+  const Scene scene = loadSceneFile(test::sourcePath("config/scenes/cap_static.yaml"),
+                                    {{"resolution.dx", "0.5/45"}, {"bodies.0.theta_deg", "60"}});
+  const Solver solver(scene);
+  const auto walls = sceneWalls(scene);
+  const std::vector<ContactLine> drop = findContactLines(solver.particles(), scene, walls, nullptr);
+  ASSERT_EQ(drop.size(), 1u);
+  auto withRun = [&](int gapSites, int runSites) {
+    ParticleSet ps = solver.particles();
+    std::vector<std::pair<double, size_t>> beyond;  // first-layer gas sites past the line, by x
+    for (size_t i = 0; i < ps.nFluid; ++i)
+      if (ps.phase[i] == kGas && ps.r[i].y() < scene.dx && ps.r[i].x() > drop[0].point.x())
+        beyond.push_back({ps.r[i].x(), i});
+    std::sort(beyond.begin(), beyond.end());
+    for (int k = gapSites; k < gapSites + runSites; ++k) ps.phase[beyond.at(k).second] = kLiquid;
+    return findContactLines(ps, scene, walls, nullptr);
+  };
+  const std::vector<ContactLine> fragment = withRun(2, 2);
+  ASSERT_EQ(fragment.size(), 1u);
+  EXPECT_EQ(fragment[0].point, drop[0].point);
+  EXPECT_EQ(withRun(6, 2).size(), 3u);
+  EXPECT_EQ(withRun(2, 6).size(), 3u);
 }
