@@ -119,10 +119,16 @@ std::vector<ContactLine> findContactLines(const ParticleSet& ps, const Scene& sc
       return phaseOf(gasRun) == kGas && length(gasRun) < band && phaseOf(other) == kLiquid && length(other) > length(r) &&
              touching(std::min(r, gasRun)) && touching(std::min(gasRun, other));
     };
-    for (size_t r = 1; r + 1 < runs.size(); ++r)
+    // Judged on the phases as found, then applied, so that both sides of a drop read alike. On
+    // a closed surface the first and last runs are one run cut at s = 0: left alone.
+    const bool open = w.surface.isHalfPlane();
+    std::vector<size_t> fragments;
+    for (size_t r = open ? 0 : 1; r < (open ? runs.size() : runs.size() - 1); ++r)
       if (phaseOf(r) == kLiquid && length(r) < band &&
           ((r >= 2 && fragmentBeside(r, r - 1, r - 2)) || (r + 2 < runs.size() && fragmentBeside(r, r + 1, r + 2))))
-        for (size_t i = runs[r].first; i < runs[r].second; ++i) layer[i].phase = kGas;
+        fragments.push_back(r);
+    for (const size_t r : fragments)
+      for (size_t i = runs[r].first; i < runs[r].second; ++i) layer[i].phase = kGas;
     size_t liquid = 0;
     for (size_t i = 0; i < layer.size(); ++i) {
       liquid += i < n && layer[i].phase == kLiquid;

@@ -178,32 +178,52 @@ TEST(ContactLines, FeetOfAShortBaseDoNotCross) {
 }
 
 // A fragment is not a drop. On the first layer of a lattice cap (cap_static, 0.5/45, Wendland
-// C4 at h = 2.4 dx: a kernel support of 4.8 dx), two gas sites beyond the contact line are left
-// as a gap and the next `run` sites made liquid. A run of 2 dx, 2 dx from the drop, is a
-// fragment of the drop's run: no lines of its own, and the drop's line where it was. The same
-// run 6 dx away (a gap longer than a support), or a run of 6 dx (longer than a support), is
-// liquid of its own: two more lines, at its ends. Without the rule the first case has three
-// lines too.
+// C4 at h = 2.4 dx: a kernel support of 4.8 dx), gas sites beyond a contact line are left as
+// gaps and the next ones made liquid, in runs given outward from the line as (gap, run) site
+// counts. A run of 2 dx, 2 dx from the drop, is a fragment of the drop's run: no lines of its
+// own, and the drop's line where it was - and so is a second run beyond a longer first one.
+// The same run 6 dx away (a gap longer than a support), or a run of 6 dx (longer than a
+// support), is liquid of its own: two more lines, at its ends. A full drop with the same
+// fragment on both sides keeps its two lines where they were (the rule reads both sides
+// alike). Without the rule the first case has three lines too.
 TEST(ContactLines, AFragmentBesideTheDropHasNoLinesOfItsOwn) {
-  const Scene scene = loadSceneFile(test::sourcePath("config/scenes/cap_static.yaml"),
-                                    {{"resolution.dx", "0.5/45"}, {"bodies.0.theta_deg", "60"}});
-  const Solver solver(scene);
-  const auto walls = sceneWalls(scene);
-  const std::vector<ContactLine> drop = findContactLines(solver.particles(), scene, walls, nullptr);
-  ASSERT_EQ(drop.size(), 1u);
-  auto withRun = [&](int gapSites, int runSites) {
+  using Runs = std::vector<std::pair<int, int>>;
+  auto lines = [](const Overrides& o, const Runs& runs, std::vector<ContactLine>* drop) {
+    Overrides all{{"resolution.dx", "0.5/45"}, {"bodies.0.theta_deg", "60"}};
+    all.insert(all.end(), o.begin(), o.end());
+    const Scene scene = loadSceneFile(test::sourcePath("config/scenes/cap_static.yaml"), all);
+    const Solver solver(scene);
+    const auto walls = sceneWalls(scene);
+    *drop = findContactLines(solver.particles(), scene, walls, nullptr);
     ParticleSet ps = solver.particles();
-    std::vector<std::pair<double, size_t>> beyond;  // first-layer gas sites past the line, by x
-    for (size_t i = 0; i < ps.nFluid; ++i)
-      if (ps.phase[i] == kGas && ps.r[i].y() < scene.dx && ps.r[i].x() > drop[0].point.x())
-        beyond.push_back({ps.r[i].x(), i});
-    std::sort(beyond.begin(), beyond.end());
-    for (int k = gapSites; k < gapSites + runSites; ++k) ps.phase[beyond.at(k).second] = kLiquid;
+    for (const ContactLine& cl : *drop) {  // outward from each line, toward its gas
+      std::vector<std::pair<double, size_t>> beyond;  // first-layer gas sites past the line
+      for (size_t i = 0; i < ps.nFluid; ++i) {
+        const double d = (ps.r[i] - cl.point).dot(cl.towardGas);
+        if (ps.phase[i] == kGas && ps.r[i].y() < scene.dx && d > 0.0) beyond.push_back({d, i});
+      }
+      std::sort(beyond.begin(), beyond.end());
+      int k = 0;
+      for (const auto& [gap, run] : runs) {
+        k += gap;
+        for (int j = 0; j < run; ++j) ps.phase[beyond.at(k++).second] = kLiquid;
+      }
+    }
     return findContactLines(ps, scene, walls, nullptr);
   };
-  const std::vector<ContactLine> fragment = withRun(2, 2);
+  std::vector<ContactLine> drop;
+  const std::vector<ContactLine> fragment = lines({}, {{2, 2}}, &drop);
+  ASSERT_EQ(drop.size(), 1u);
   ASSERT_EQ(fragment.size(), 1u);
   EXPECT_EQ(fragment[0].point, drop[0].point);
-  EXPECT_EQ(withRun(6, 2).size(), 3u);
-  EXPECT_EQ(withRun(2, 6).size(), 3u);
+  const std::vector<ContactLine> chain = lines({}, {{2, 3}, {2, 2}}, &drop);
+  ASSERT_EQ(chain.size(), 1u);
+  EXPECT_EQ(chain[0].point, drop[0].point);
+  EXPECT_EQ(lines({}, {{6, 2}}, &drop).size(), 3u);
+  EXPECT_EQ(lines({}, {{2, 6}}, &drop).size(), 3u);
+  const std::vector<ContactLine> both = lines(
+      {{"domain.xmin", "-0.8"}, {"domain.xmax", "0.8"}, {"boundaries.left", "free_slip"}}, {{2, 2}}, &drop);
+  ASSERT_EQ(drop.size(), 2u);
+  ASSERT_EQ(both.size(), 2u);
+  for (size_t l = 0; l < 2; ++l) EXPECT_EQ(both[l].point, drop[l].point) << l;
 }

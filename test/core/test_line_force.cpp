@@ -42,8 +42,8 @@ TEST(LineForce, CapBodyHoldsItsAreaAndShape) {
 TEST(LineForce, WallTakesAlphaCosThetaDAtEachLine) {
   // One contact line in the domain, far from the symmetry plane (no ghosts in its support):
   // the fluid receives alpha cos(theta_D) toward the gas, exactly, by the normalisation.
-  // Also with a gas 1000 times lighter (both spread by volume, the gas's share of the weights
-  // is not its share of the mass).
+  // Also with a gas 1000 times lighter (the normalisation makes the sum exact whatever the
+  // weights; LineForce.SpreadByVolumeWhateverTheDensities checks the weights).
   for (const char* gasRho : {"1", "0.001"})
     for (double theta : {20.0, 60.0, 90.0, 150.0}) {
       Solver solver(capScene(theta, 60, {{"surface_tension.alpha", "2"}, {"phases.gas.rho0", gasRho}}));
