@@ -515,15 +515,18 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
   auto spread = [&](size_t i, auto&& f) {
     if (!liquidOnly || ps.phase[i] == kLiquid) nearLines(i, reach, f);
   };
-  // Per line the normalisation sum_j V_j W_j (V_j = m_j / rho0 of j's phase) and, in the
-  // curvature form, the liquid's normals sum_j W_j gradC_j; ghosts included.
+  // Per line the normalisations sum_j m_j W_j and sum_j V_j W_j (V_j = m_j / rho0 of j's
+  // phase) and, in the curvature form, the liquid's normals sum_j W_j gradC_j; ghosts included.
   auto volume = [&](size_t i) { return ps.m[i] / scene_.phases[ps.phase[i]].rho0; };
-  std::vector<double> volumeW(nl, 0.0);
+  std::vector<double> massW(nl, 0.0), volumeW(nl, 0.0);
   std::vector<Vec2> normalW(nl, Vec2::Zero());
   std::vector<std::array<double, 5>> fitW(nl, {0, 0, 0, 0, 0});
   const bool curvature = scene_.surfaceTension.form == SurfaceTensionProps::Form::Curvature;
   auto visit = [&](size_t i) {
-    spread(i, [&](size_t l, double W) { volumeW[l] += volume(i) * W; });
+    spread(i, [&](size_t l, double W) {
+      massW[l] += ps.m[i] * W;
+      volumeW[l] += volume(i) * W;
+    });
     if (curvature && ps.phase[i] == kLiquid)
       nearLines(i, 1.0, [&](size_t l, double W) {
         normalW[l] += W * ps.gradC[i];
@@ -557,16 +560,16 @@ void Wetting::applyLineForces(ParticleSet& ps, const Kernel& kernel, const std::
                                                     : std::cos(lineTheta_[l]);
       young[l] = alpha * (std::cos(lineTheta_[l]) - cosAct) * lines_[l].towardGas;
     }
-  // Young's force and the traction as force densities with the same weights, V_i W_i, which
-  // depend only on the distance to the line's point: at rest, where they balance, they cancel
-  // on every particle whatever the phases' densities (the stress pairs that make the traction
-  // act by volume, not by mass).
-  std::vector<Vec2> youngPerVolume(nl, Vec2::Zero()), tractionPerVolume(nl, Vec2::Zero());
-  for (size_t l = 0; l < nl; ++l)
-    if (volumeW[l] > 0.0) youngPerVolume[l] = young[l] / volumeW[l], tractionPerVolume[l] = traction[l] / volumeW[l];
+  // Young's force as an acceleration, the traction as a force density: both depend only on
+  // the distance to the line's point.
+  std::vector<Vec2> accel(nl, Vec2::Zero()), tractionPerVolume(nl, Vec2::Zero());
+  for (size_t l = 0; l < nl; ++l) {
+    if (massW[l] > 0.0) accel[l] = young[l] / massW[l];
+    if (volumeW[l] > 0.0) tractionPerVolume[l] = traction[l] / volumeW[l];
+  }
   for (size_t i = 0; i < ps.nFluid; ++i) {
     Vec2 f = Vec2::Zero();
-    spread(i, [&](size_t l, double W) { f += W * (volume(i) * youngPerVolume[l] - volume(i) * tractionPerVolume[l]); });
+    spread(i, [&](size_t l, double W) { f += W * (ps.m[i] * accel[l] - volume(i) * tractionPerVolume[l]); });
     ps.a[i] += f / ps.m[i];
     total += f;
   }

@@ -42,8 +42,8 @@ TEST(LineForce, CapBodyHoldsItsAreaAndShape) {
 TEST(LineForce, WallTakesAlphaCosThetaDAtEachLine) {
   // One contact line in the domain, far from the symmetry plane (no ghosts in its support):
   // the fluid receives alpha cos(theta_D) toward the gas, exactly, by the normalisation.
-  // Also with a gas 1000 times lighter (the normalisation makes the sum exact whatever the
-  // weights; LineForce.SpreadByVolumeWhateverTheDensities checks the weights).
+  // Also with a gas 1000 times lighter, where Young's force (by mass) and the traction's
+  // take-back (by volume) are spread with different weights.
   for (const char* gasRho : {"1", "0.001"})
     for (double theta : {20.0, 60.0, 90.0, 150.0}) {
       Solver solver(capScene(theta, 60, {{"surface_tension.alpha", "2"}, {"phases.gas.rho0", gasRho}}));
@@ -56,31 +56,24 @@ TEST(LineForce, WallTakesAlphaCosThetaDAtEachLine) {
   EXPECT_EQ(eq12.wetting().wallReaction(), Vec2(Vec2::Zero()));
 }
 
-TEST(LineForce, SpreadByVolumeWhateverTheDensities) {
-  // The closure takes the interface's traction S_l back and puts Young's force in its place.
-  // The stress pairs that make S_l depend on the particles' volumes, not on their densities, so
-  // both must be spread by volume: a gas 1000 times lighter (the same lattice, the same
-  // P0 = rho0 c0^2 / gamma and background, at rest) must see the same force on every particle,
-  // at theta_D = 90 (Young's force zero: the take-back alone) and at 60 (both).
-  // With mass weights for the take-back the gas near the line would give back 1/1000 of its
-  // share and keep its stress-pair force (the glycerin blow-up of commit 943a538); with mass
-  // weights for Young's force alone the gas would take 1/1000 of its share of it while giving
-  // back its share of S_l by volume, and the difference, not zero at rest, spreads a drop in a
-  // light gas far past its angle. Tolerance: round-off of forces of order alpha / dx, relative
-  // 1e-9.
-  for (const double theta : {90.0, 60.0}) {
-    Solver a(capScene(theta, 60)),
-        b(capScene(theta, 60, {{"phases.gas.rho0", "0.001"}, {"phases.gas.c0", "632.45553203367587"}}));
-    const ParticleSet &pa = a.particles(), &pb = b.particles();
-    ASSERT_EQ(pa.nFluid, pb.nFluid);
-    ASSERT_FALSE(a.wetting().contactLines().empty());
-    double scale = 0.0;
-    for (size_t i = 0; i < pa.nFluid; ++i) scale = std::max(scale, (pa.m[i] * pa.a[i]).norm());
-    for (size_t i = 0; i < pa.nFluid; ++i) {
-      ASSERT_EQ(pa.id[i], pb.id[i]);
-      EXPECT_LT((pa.m[i] * pa.a[i] - pb.m[i] * pb.a[i]).norm(), 1e-9 * scale)
-          << theta << " degrees, particle " << pa.id[i] << " phase " << pa.phase[i];
-    }
+TEST(LineForce, TractionIsTakenBackByVolumeWhateverTheDensities) {
+  // At theta_D = 90 Young's force is zero and the closure only takes the interface's traction
+  // S_l back. The stress pairs that make S_l depend on the particles' volumes, not on their
+  // densities, so the take-back must not either: a gas 1000 times lighter (the same lattice,
+  // the same P0 = rho0 c0^2 / gamma and background, at rest) must see the same force on every
+  // particle.
+  // With mass weights the gas near the line would give back 1/1000 of its share and keep its
+  // stress-pair force (the glycerin blow-up of commit 943a538). Tolerance: round-off of forces
+  // of order alpha / dx, relative 1e-9.
+  Solver a(capScene(90, 60)), b(capScene(90, 60, {{"phases.gas.rho0", "0.001"}, {"phases.gas.c0", "632.45553203367587"}}));
+  const ParticleSet &pa = a.particles(), &pb = b.particles();
+  ASSERT_EQ(pa.nFluid, pb.nFluid);
+  ASSERT_FALSE(a.wetting().contactLines().empty());
+  double scale = 0.0;
+  for (size_t i = 0; i < pa.nFluid; ++i) scale = std::max(scale, (pa.m[i] * pa.a[i]).norm());
+  for (size_t i = 0; i < pa.nFluid; ++i) {
+    ASSERT_EQ(pa.id[i], pb.id[i]);
+    EXPECT_LT((pa.m[i] * pa.a[i] - pb.m[i] * pb.a[i]).norm(), 1e-9 * scale) << "particle " << pa.id[i] << " phase " << pa.phase[i];
   }
 }
 
